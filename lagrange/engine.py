@@ -40,6 +40,7 @@ from .exceptions import (
     MassMatrixError,
     NotLinearError,
 )
+from .polynomial import BuildCache, build, exact_product
 
 __all__ = ["BACKENDS", "LinearEOM", "derive"]
 
@@ -497,7 +498,7 @@ class _SympyBackend:
                 yield (params, n), mono
 
     def mul(self, a: Any, b: Any) -> Any:
-        return (b[0], a * b[1])
+        return (b[0], exact_product(a, b[1]))
 
     def add(self, xs: list) -> Any:
         terms: dict = {}
@@ -534,6 +535,7 @@ class _SymengineBackend:
         self.by_name: dict = {}         # symbol name -> the caller's sympy symbol
         self.param_id: dict = {}        # symengine factor -> id
         self.params: list = []          # id -> sympy object
+        self.cache = BuildCache()       # of lagrange.polynomial.build
 
     def symbol(self, s: Any) -> Any:
         return self.se.sympify(s)
@@ -594,15 +596,13 @@ class _SymengineBackend:
                 yield (tuple(sorted(key)), num), tuple(sorted(mono))
 
     def mul(self, a: Any, b: Any) -> Any:
-        return (b[0], a * b[1])
+        return (b[0], exact_product(a, b[1]))
 
     def add(self, xs: list) -> Any:
-        from .polynomial import build
-
         terms: dict = {}
         for key, n in xs:
             terms[key] = terms.get(key, 0) + n
-        return build(terms, self.params)
+        return build(terms, self.params, self.cache)
 
     def sympy_of(self, coeff: Any) -> Any:
         return self.add([coeff])

@@ -10,15 +10,20 @@ tuples of generator ids (repeated for powers); numbers are Python ``int``,
 ``Fraction`` or ``float`` while expanding, and sympy numbers again in the
 coefficients handed back.
 
-The coefficients are rebuilt as sympy expressions by ordinary ``Mul`` and
-``Add``, so their canonical form is sympy's own (equal to ``sympy.expand``
-of the same coefficient).
+The coefficients are rebuilt as sympy expressions in sympy's own canonical
+form (equal to ``sympy.expand`` of the same coefficient).  For products of
+commutative Symbols, the usual case, :func:`build` sorts the arguments by a
+tuple key that reproduces ``Basic.compare`` and assembles ``Mul`` and ``Add``
+from them directly; a probe at first use and the tests check the result
+against sympy's constructors.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
 from typing import Any
+
+from sympy import Basic
 
 __all__ = ["Expander", "NonPolynomial"]
 
@@ -49,6 +54,24 @@ def _mul(p: dict, r: dict) -> dict:
     return out
 
 
+def _exact(n: Any) -> Any:
+    """A Fraction that is a whole number as an int (ints are much faster)."""
+    return n.numerator if type(n) is Fraction and n.denominator == 1 else n
+
+
+def exact_product(a: Any, b: Any) -> Any:
+    """``a * b`` of two int, Fraction or float numbers, a whole Fraction as an int."""
+    return _exact(a * b)
+
+
+def _times(scale: Any, scaled: tuple[Any, dict]) -> tuple[Any, dict]:
+    return _exact(scale * scaled[0]), scaled[1]
+
+
+def _scale(p: dict, scale: Any) -> dict:
+    return {key: _exact(n * scale) for key, n in p.items()}
+
+
 def _add_into(out: dict, p: dict) -> None:
     get = out.get
     for key, n in p.items():
@@ -72,6 +95,7 @@ class Expander:
         self.state = frozenset(index)
         self.param_id: dict = {}
         self.params: list = []
+        self.cache = BuildCache()
 
     def _param(self, x: Any) -> int:
         k = self.param_id.get(x)
@@ -97,48 +121,72 @@ class Expander:
         NonPolynomial
             A factor that is not a polynomial in the state variables.
         """
+        scale, p = self._scaled(e)
+        return p if scale == 1 and type(scale) is int else _scale(p, scale)
+
+    def _scaled(self, e: Any) -> tuple[Any, dict]:
+        """``(scale, poly)`` with ``poly(e) = scale * poly``.
+
+        The numbers of products (sympy puts them first: the 1/2 of an
+        energy) are carried as a scale instead of multiplied into every
+        term, so the expansion itself stays in int arithmetic; a sum whose
+        terms share one scale keeps it.
+        """
         k = self.index.get(e)
         if k is not None:
-            return {((k,), ()): 1}
+            return 1, {((k,), ()): 1}
         if e.is_Symbol:
-            return {((), (self._param(e),)): 1}
+            return 1, {((), (self._param(e),)): 1}
         if e.is_Number:
             n = self._number(e)
             if n is not None:
-                return {((), ()): n} if n != 0 else {}
-            return {((), (self._param(e),)): 1}
+                return 1, ({((), ()): n} if n != 0 else {})
+            return 1, {((), (self._param(e),)): 1}
         if e.is_Add:
-            out: dict = {}
+            groups: dict = {}
             for a in e.args:
-                _add_into(out, self.poly(a))
-            return out
+                scale, p = self._scaled(a)
+                _add_into(groups.setdefault((type(scale), scale), {}), p)
+            if len(groups) == 1:
+                ((_, scale), p), = groups.items()
+                return scale, p
+            out: dict = {}
+            for (_, scale), p in groups.items():
+                _add_into(out, _scale(p, scale))
+            return 1, out
         if e.is_Mul:
             args = e.args
-            out = self.poly(args[0])
+            scale: Any = 1
+            if args[0].is_Number:
+                n = self._number(args[0])
+                if n is not None:
+                    scale, args = n, args[1:]
+            scale, out = _times(scale, self._scaled(args[0]))
             for a in args[1:]:
-                out = _mul(out, self.poly(a))
-            return out
+                s, p = self._scaled(a)
+                scale, out = _exact(scale * s), _mul(out, p)
+            return scale, out
         if e.is_Pow:
             base, exp = e.args
             if exp.is_Integer and exp > 0:
                 n = int(exp)
                 k = self.index.get(base)
                 if k is not None:
-                    return {((k,) * n, ()): 1}
+                    return 1, {((k,) * n, ()): 1}
                 if base.is_Symbol:
-                    return {((), (self._param(base),) * n): 1}
-                p = self.poly(base)
+                    return 1, {((), (self._param(base),) * n): 1}
+                scale, p = self._scaled(base)
                 out = p
                 for _ in range(n - 1):
                     out = _mul(out, p)
-                return out
+                return _exact(scale**n), out
         if e.free_symbols & self.state:
             raise NonPolynomial(e)
-        return {((), (self._param(e),)): 1}
+        return 1, {((), (self._param(e),)): 1}
 
     def coefficient(self, terms: dict) -> Any:
         """The sympy expression of ``{param ids: number}``."""
-        return build(terms, self.params)
+        return build(terms, self.params, self.cache)
 
 
 def _sympy_number(n: Any) -> Any:
@@ -151,7 +199,7 @@ def _sympy_number(n: Any) -> Any:
     return sympy.Float(n)
 
 
-def build(terms: dict, params: list) -> Any:
+def build(terms: dict, params: list, cache: BuildCache | None = None) -> Any:
     """``sum(number * prod(params[i] for i in key))`` as a canonical sympy expression.
 
     When every factor is a commutative Symbol (the usual case) the canonical
@@ -159,6 +207,15 @@ def build(terms: dict, params: list) -> Any:
     order, instead of through their general ``flatten``; otherwise, or if
     that shortcut does not reproduce sympy's result on a probe (see
     :func:`_shortcut_ok`), the ordinary constructors are used.
+
+    Parameters
+    ----------
+    terms : dict
+        ``{param ids: number}``, numbers ``int``, ``Fraction`` or ``float``.
+    params : list
+        The parameter factors, by id.
+    cache : BuildCache, optional
+        Kept by the caller between calls over the same `params`.
     """
     import sympy
 
@@ -167,40 +224,114 @@ def build(terms: dict, params: list) -> Any:
         return sympy.S.Zero
     if _shortcut_ok() and all(params[i].is_Symbol and params[i].is_commutative
                               for key, _ in items for i in key):
-        return _build_fast(items, params)
+        return _build_fast(items, params, BuildCache() if cache is None else cache)
     return sympy.Add(*[sympy.Mul(_sympy_number(n), *[params[i] for i in key])
                        for key, n in items])
 
 
-def _build_fast(items: list, params: list) -> Any:
-    from sympy import Add, Mul, Pow
-    from sympy.core.basic import _args_sortkey
+# -- sympy's canonical order, as a sort key ----------------------------------------
+#
+# ``Mul`` and ``Add`` keep their arguments sorted by ``Basic.compare``: the
+# class (by sympy's ``ordering_of_classes``, else by name), then the length
+# of the hashable content, then the content item by item.  ``_sort_key``
+# turns that comparison into a tuple, so a term's key is computed once
+# instead of in every one of the O(n log n) comparisons of a sort; the keys
+# of factors and numbers are cached.  ``_shortcut_ok`` checks the result
+# against sympy's own constructors before the shortcut is used.
 
+_CLASS_KEYS: dict = {}
+
+
+def _class_key(cls: type) -> tuple:
+    """The rank of a class in ``Basic.compare`` (sympy's ``_cmp_name``)."""
+    k = _CLASS_KEYS.get(cls)
+    if k is None:
+        from sympy.core.basic import ordering_of_classes
+
+        name = cls.__name__
+        if name in ordering_of_classes:
+            k = (ordering_of_classes.index(name), "")
+        else:
+            k = (len(ordering_of_classes) + 1, name)
+        _CLASS_KEYS[cls] = k
+    return k
+
+
+def _sort_key(x: Any) -> Any:
+    """A key whose order is ``Basic.compare``'s, for Symbols, Numbers and their powers."""
+    if isinstance(x, Basic):
+        content = x._hashable_content()
+        return (_class_key(type(x)), len(content), *map(_sort_key, content))
+    if isinstance(x, (str, int, bool, tuple)):
+        return x
+    raise TypeError(f"no sort key for {x!r}")
+
+
+class BuildCache:
+    """Numbers, parameter monomials and their sort keys, kept between :func:`build` calls.
+
+    Valid for one list of parameter factors (ids are positions in it).
+    """
+
+    __slots__ = ("numbers", "factors", "monomials")
+
+    def __init__(self):
+        self.numbers: dict = {}         # (type, number) -> (sympy number, sort key)
+        self.factors: dict = {}         # (param id, power) -> (factor, sort key)
+        self.monomials: dict = {}       # param ids -> (sorted factors, their sort keys)
+
+
+def _build_fast(items: list, params: list, cache: BuildCache) -> Any:
+    from sympy import Add, Mul, Pow
+
+    mul_key = _class_key(Mul)
+    numbers, monomials = cache.numbers, cache.monomials
     out = []
     const = None
     for key, n in items:
-        num = _sympy_number(n)
         if not key:
-            const = num
+            const = _sympy_number(n)
             continue
-        factors = []
-        i, end = 0, len(key)
-        while i < end:
-            k = key[i]
-            j = i + 1
-            while j < end and key[j] == k:
-                j += 1
-            factors.append(params[k] if j - i == 1 else Pow(params[k], j - i))
-            i = j
-        factors.sort(key=_args_sortkey)
-        if num == 1 and num.is_Integer:
-            out.append(factors[0] if len(factors) == 1 else Mul._from_args(factors, True))
-        else:
-            out.append(Mul._from_args([num] + factors, True))
-    out.sort(key=_args_sortkey)
+        mono = monomials.get(key)
+        if mono is None:
+            factors = []
+            i, end = 0, len(key)
+            while i < end:
+                k = key[i]
+                j = i + 1
+                while j < end and key[j] == k:
+                    j += 1
+                f = cache.factors.get((k, j - i))
+                if f is None:
+                    x = params[k] if j - i == 1 else Pow(params[k], j - i)
+                    f = cache.factors[(k, j - i)] = (x, _sort_key(x))
+                factors.append(f)
+                i = j
+            factors.sort(key=_second)
+            mono = monomials[key] = ([f[0] for f in factors], tuple(f[1] for f in factors))
+        objs, fkeys = mono
+        if n == 1 and type(n) is not float:     # 1 or Fraction(1): no coefficient
+            if len(objs) == 1:
+                out.append((objs[0], fkeys[0]))
+            else:
+                out.append((Mul._from_args(objs, True), (mul_key, len(objs), *fkeys)))
+            continue
+        nk = (type(n), n)
+        num = numbers.get(nk)
+        if num is None:
+            v = _sympy_number(n)
+            num = numbers[nk] = (v, _sort_key(v))
+        out.append((Mul._from_args([num[0], *objs], True),
+                    (mul_key, len(objs) + 1, num[1], *fkeys)))
+    out.sort(key=_second)
+    args = [t[0] for t in out]
     if const is not None:
-        out.insert(0, const)
-    return out[0] if len(out) == 1 else Add._from_args(out, True)
+        args.insert(0, const)
+    return args[0] if len(args) == 1 else Add._from_args(args, True)
+
+
+def _second(pair: tuple) -> Any:
+    return pair[1]
 
 
 _SHORTCUT: list = []
@@ -212,18 +343,22 @@ def _shortcut_ok() -> bool:
         import sympy
 
         a, b, c = sympy.symbols("a b c")
-        params = [c, a, b]
+        A = sympy.Symbol("a", positive=True)
+        b1 = sympy.Symbol("b_{1}")
+        params = [c, a, b, A, b1]
         probes = [
             {(0, 1): 1, (1, 1, 2): Fraction(-3, 2), (): 2, (2,): -1, (0, 0, 0): 2.5},
             {(1,): 1},
             {(0, 2): Fraction(1, 2), (1, 2): 1.0},
             {(): Fraction(7, 3)},
+            {(3,): 1, (1,): 1, (1, 3): -1, (3, 3): 2, (4,): Fraction(1, 2), (2, 4): 0.5,
+             (0, 4): -2.25, (0, 3, 3): 3, (1, 4, 4): Fraction(5, 7), (2, 2): -1},
         ]
         ok = True
         for probe in probes:
             slow = sympy.Add(*[sympy.Mul(_sympy_number(n), *[params[i] for i in key])
                                for key, n in probe.items()])
-            fast = _build_fast(list(probe.items()), params)
+            fast = _build_fast(list(probe.items()), params, BuildCache())
             ok = ok and fast == slow and fast.args == slow.args and type(fast) is type(slow)
         _SHORTCUT.append(ok)
     return _SHORTCUT[0]

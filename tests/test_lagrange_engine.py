@@ -2,6 +2,8 @@
 
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
 from lagrange import (
@@ -313,7 +315,7 @@ def test_unknown_time_function_is_refused():
 def test_fast_coefficient_builder_is_sympys_canonical_form():
     from fractions import Fraction
 
-    from lagrange.polynomial import _build_fast, _shortcut_ok, build
+    from lagrange.polynomial import BuildCache, _build_fast, _shortcut_ok, build
 
     assert _shortcut_ok()
     a, b, c, d = sp.symbols("a b c d")
@@ -323,9 +325,49 @@ def test_fast_coefficient_builder_is_sympys_canonical_form():
     slow = sp.Add(*[sp.Mul(n if not isinstance(n, Fraction) else sp.Rational(n.numerator,
                                                                              n.denominator),
                            *[params[i] for i in key]) for key, n in terms.items()])
-    fast = _build_fast(list(terms.items()), params)
+    fast = _build_fast(list(terms.items()), params, BuildCache())
     assert fast == slow and fast.args == slow.args
     assert build({(0,): 0}, params) == 0
+
+
+_POOL = (sp.symbols("a b c B a1 a10 a2 x_{1} k_{t1} m") + (sp.Symbol("a", positive=True),
+         sp.Symbol("b", real=True), sp.Symbol("z", nonnegative=True), sp.Dummy("d")))
+
+
+@st.composite
+def _coefficient_terms(draw):
+    """``{param ids: number}`` over a few symbols of the pool, as an energy coefficient."""
+    params = draw(st.lists(st.sampled_from(_POOL), min_size=1, max_size=6, unique=True))
+    number = st.one_of(
+        st.integers(-4, 4).filter(bool),
+        st.fractions(min_value=-3, max_value=3, max_denominator=6).filter(bool),
+        st.sampled_from([1.0, -1.0, 0.5, 2.25, -1e-3, 3.0]),
+    )
+    key = st.lists(st.integers(0, len(params) - 1), max_size=4).map(lambda k: tuple(sorted(k)))
+    terms = draw(st.dictionaries(key, number, min_size=1, max_size=8))
+    return terms, params
+
+
+@settings(max_examples=300)
+@given(_coefficient_terms())
+def test_fast_builder_matches_add_and_mul_on_random_coefficients(data):
+    # the sort keys of lagrange.polynomial must order terms exactly as Basic.compare
+    from fractions import Fraction
+
+    from lagrange.polynomial import BuildCache, _build_fast
+
+    terms, params = data
+
+    def number(n):
+        return sp.Rational(n.numerator, n.denominator) if isinstance(n, Fraction) else n
+
+    slow = sp.Add(*[sp.Mul(number(n), *[params[i] for i in key]) for key, n in terms.items()])
+    cache = BuildCache()
+    fast = _build_fast(list(terms.items()), params, cache)
+    assert fast == slow
+    assert sp.srepr(fast) == sp.srepr(slow)
+    # and again from a warm cache, as inside one derive
+    assert sp.srepr(_build_fast(list(terms.items()), params, cache)) == sp.srepr(slow)
 
 
 def test_energies_with_opaque_parameter_factors():
