@@ -158,10 +158,12 @@ class Flat(Profile):
 def _cosine_bump(s, height: float, length: float, start: float):
     s = _asarray(s)
     u = (s - start) / length
-    inside = (u >= 0.0) & (u <= 1.0)
-    arg = 2.0 * math.pi * u
-    h = np.where(inside, 0.5 * height * (1.0 - np.cos(arg)), 0.0)
-    dh = np.where(inside, math.pi * height / length * np.sin(arg), 0.0)
+    inside = np.flatnonzero((u >= 0.0) & (u <= 1.0))
+    arg = 2.0 * math.pi * u.flat[inside]     # cos and sin only on the bump itself
+    h = np.zeros(u.shape)
+    dh = np.zeros(u.shape)
+    h.flat[inside] = 0.5 * height * (1.0 - np.cos(arg))
+    dh.flat[inside] = math.pi * height / length * np.sin(arg)
     return h, dh
 
 

@@ -23,15 +23,17 @@ that is ``x' = A x + E h``.  Methods:
     1998, sec. 6.3, one polynomial order further).  Exact for a piecewise-cubic
     road, such as the half-cosine transitions between samples to O(dt⁴); where
     the road's slope jumps (a linearly interpolated measured profile), O(dt²)
-    near the kink.
+    near the kink.  Over level stretches of road (h = 0 under every wheel,
+    before and after a bump) the response is free and is filled by powers of
+    ``Phi`` (doubling) instead of sample by sample.
 ``rk45``, ``dop853``
     Runge-Kutta (the paper's method) through :func:`scipy.integrate.solve_ivp`
     on the exact continuous h(t), tight tolerances, steps no longer than dt,
     dense output at the sample times.
 
 At every sample the response gives q, q' = u + M^-1 Bh h and
-q'' = M^-1 (Kh h + Bh h' - B q' - C q), with the exact h' = v dh/ds, and the
-chosen output channels (:mod:`ridecomfort.channels`).
+q'' = M^-1 (Kh h + Bh h' - B q' - C q) = u' + M^-1 Bh h', with the exact
+h' = v dh/ds, and the chosen output channels (:mod:`ridecomfort.channels`).
 
 The vehicle starts at rest in static equilibrium on the road under its
 wheels at t = 0: ``q(0) = C^-1 Kh h(0)``, ``q'(0) = 0`` (q(0) = 0 for the
@@ -184,6 +186,54 @@ def _hermite(h: np.ndarray, hd: np.ndarray, dt: float) -> list[np.ndarray]:
     return [h0, d0, 2.0 * (3.0 * (h1 - h0) - 2.0 * d0 - d1), 6.0 * (2.0 * (h0 - h1) + d0 + d1)]
 
 
+def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
+                    dt: float, x0: np.ndarray) -> np.ndarray:
+    """The state at every sample by the cubic-hold discretisation (module docstring).
+
+    Where the road under every wheel is level at height 0 over a stretch of
+    samples (before and after a bump), the input terms vanish and the
+    response is free, ``x[a + j] = Phi^j x[a]``: it is filled by doubling,
+    ``x[a + m : a + 2m] = Phi^m x[a : a + m]`` with ``Phi^m`` from repeated
+    squaring, a few matrix products instead of one per sample.  Elsewhere
+    ``x[k+1] = Phi x[k] + sum_j G_j c_j[k]`` sample by sample.
+
+    Returns
+    -------
+    ndarray, shape (n_states, n_t)
+    """
+    Phi, G = _hold(A, E, dt)
+    coeffs = _hermite(h, hd, dt)
+    n_t = h.shape[1]
+    x = np.zeros((A.shape[0], n_t))
+    x[:, 0] = x0
+    if n_t == 1:
+        return x
+    active = np.zeros(n_t - 1, dtype=bool)
+    for c in coeffs:
+        active |= np.any(c != 0.0, axis=0)
+    bounds = np.concatenate([[0], np.flatnonzero(np.diff(active)) + 1, [n_t - 1]])
+    powers = [Phi]                      # Phi^(2^i)
+    for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
+        # intervals a ... b-1, which give the samples a+1 ... b
+        if active[a]:
+            forcing = sum(g @ c[:, a:b] for g, c in zip(G, coeffs, strict=True))
+            xk = x[:, a]
+            for k in range(b - a):
+                xk = Phi @ xk + forcing[:, k]
+                x[:, a + k + 1] = xk
+            continue
+        if not x[:, a].any():
+            continue                    # at rest on a level road: stays at rest (x is 0)
+        m, i = 1, 0                     # x[:, a : a + m] is known
+        while m <= b - a:
+            if i == len(powers):
+                powers.append(powers[-1] @ powers[-1])
+            k = min(m, b - a + 1 - m)
+            x[:, a + m:a + m + k] = powers[i] @ x[:, a:a + k]
+            m, i = m + k, i + 1
+    return x
+
+
 def _height_function(road: Road, vehicle, speed: float):
     """h(t) under every wheel for one time, grouped by track (fast path of wheel_inputs)."""
     offsets = wheel_offsets(vehicle)
@@ -272,14 +322,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     x0 = np.concatenate([q0, -Minv @ Bh @ h[:, 0]])
 
     if method == "exact":
-        Phi, G = _hold(A, E, dt)
-        forcing = sum(g @ c for g, c in zip(G, _hermite(h, hd, dt), strict=True))
-        x = np.empty((2 * nd, t.size))
-        x[:, 0] = x0
-        xk = x0
-        for k in range(t.size - 1):
-            xk = Phi @ xk + forcing[:, k]
-            x[:, k + 1] = xk
+        x = _exact_response(A, E, h, hd, dt, x0)
     else:
         from scipy.integrate import solve_ivp
 
@@ -297,8 +340,9 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
             raise InputError(f"simulate: {method} failed: {sol.message}")
         x = sol.y
     q = x[:nd]
-    qd = x[nd:] + Minv @ Bh @ h
-    qdd = Minv @ (Kh @ h + Bh @ hd - B @ qd - C @ q)
+    Mbh = E[:nd]                        # M^-1 Bh
+    qd = x[nd:] + Mbh @ h
+    qdd = A[nd:] @ x + E[nd:] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
     values = cm.evaluate(q, qd, qdd, h, hd)
     return Response(t=t, q=q, qd=qd, qdd=qdd, dof=tuple(system.dof), h=h, hd=hd,
                     inputs=tuple(system.inputs), channels=cm.names, values=values,
