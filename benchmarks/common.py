@@ -186,12 +186,6 @@ def environment() -> dict[str, Any]:
 
     import ridecomfort
 
-    try:
-        import symengine
-
-        se = symengine.__version__
-    except ImportError:
-        se = None
     cpu = platform.processor() or ""
     try:
         with open("/proc/cpuinfo") as fh:
@@ -214,7 +208,6 @@ def environment() -> dict[str, Any]:
         "numpy": np.__version__,
         "scipy": scipy.__version__,
         "sympy": sympy.__version__,
-        "symengine": se,
         "OPENBLAS_CORETYPE": os.environ.get("OPENBLAS_CORETYPE"),
         "OPENBLAS_L2_SIZE": os.environ.get("OPENBLAS_L2_SIZE"),
     }

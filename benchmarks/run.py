@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
     else:
         head = [f"# ridecomfort benchmarks ({mode} mode), {env['started']}", "",
                 f"python {env['python']}, numpy {env['numpy']}, scipy {env['scipy']}, "
-                f"sympy {env['sympy']}, symengine {env['symengine'] or 'not installed'}; "
+                f"sympy {env['sympy']}; "
                 f"{env['cpu']}, {env['usable_cpus']} usable CPUs; load average at the end "
                 f"{env['load_average']}", ""]
         body = []

@@ -4,10 +4,9 @@ On the same vehicles (5 to 35 DOF, every parameter a symbol of SPEC.md
 section 6) and, for the engine, on the same energies T, Pi, R, with sympy's
 cache cleared before every run:
 
-- our energy engine, :func:`lagrange.derive`, with the sympy and the
-  symengine backend (the energies written beforehand, as for the
-  references), and :func:`ridecomfort.energy.derive_system` (writing the
-  energies included);
+- our energy engine, :func:`lagrange.derive` (the energies written
+  beforehand, as for the references), and
+  :func:`ridecomfort.energy.derive_system` (writing the energies included);
 - our symbolic formal block assembly, :func:`ridecomfort.assembly.assemble`;
 - the whole symbolic cross-check, :func:`ridecomfort.crosscheck.crosscheck`;
 - ``LagrangesMethod`` on ``L = T - Pi`` with the coordinates and road heights
@@ -52,14 +51,6 @@ def _clear() -> None:
     from sympy.core.cache import clear_cache
 
     clear_cache()
-
-
-def _have_symengine() -> bool:
-    try:
-        import symengine  # noqa: F401
-    except ImportError:
-        return False
-    return True
 
 
 # -- the references -----------------------------------------------------------------
@@ -292,7 +283,6 @@ def run(*, quick: bool = False, progress=None) -> Section:
     ref_max_dof = 11 if quick else 10**9
     repeats = 3 if quick else 5
     ref_repeats = 3
-    se = _have_symengine()
     sec = Section(NAME, TITLE)
     results: list[dict[str, Any]] = []
     history: dict[str, list[tuple[int, float]]] = {"lagrange": [], "kane": []}
@@ -304,35 +294,26 @@ def run(*, quick: bool = False, progress=None) -> Section:
         say(f"symbolic: {n} DOF ({size.label})")
         E = energies(v, symbolic=True)
 
-        def engine(backend: str, E=E):
-            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot, backend=backend)
+        def engine(E=E):
+            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
 
         cands = {
-            "engine_sympy": lambda: engine("sympy"),
+            "engine": engine,
             "derive_system": lambda v=v: derive_system(v, symbolic=True),
             "formal": lambda v=v: assemble(v, symbolic=True),
             "crosscheck": lambda v=v: crosscheck(v, symbolic=True),
         }
-        if se:
-            cands["engine_symengine"] = lambda: engine("symengine")
-            cands["crosscheck_symengine"] = lambda v=v: crosscheck(v, symbolic=True,
-                                                                   backend="symengine")
         times = interleaved(cands, repeats=repeats, setup=_clear)
         row: dict[str, Any] = {"n_dof": n, "label": size.label,
                                **{k: t.median for k, t in times.items()}}
 
-        # identical matrices: engine (both backends), formal, cross-check verdict
+        # identical matrices: engine, formal, cross-check verdict
         _clear()
         formal = _system_mats(assemble(v, symbolic=True))
-        eom = engine("sympy")
-        sec.checks[f"{n} DOF: engine (sympy) == formal"] = all(
+        eom = engine()
+        sec.checks[f"{n} DOF: engine == formal"] = all(
             _same(a, b) for a, b in zip(formal, [eom.M, eom.B, eom.C, eom.Kh, eom.Bh],
                                         strict=True))
-        if se:
-            eo2 = engine("symengine")
-            sec.checks[f"{n} DOF: engine (symengine) == engine (sympy)"] = all(
-                a == b for a, b in zip([eom.M, eom.B, eom.C, eom.Kh, eom.Bh],
-                                       [eo2.M, eo2.B, eo2.C, eo2.Kh, eo2.Bh], strict=True))
         sec.checks[f"{n} DOF: crosscheck agrees"] = crosscheck(v, symbolic=True).agree
 
         # the references, interleaved with nothing (they dominate), cold cache each run
@@ -364,9 +345,9 @@ def run(*, quick: bool = False, progress=None) -> Section:
         results.append(row)
 
     # -- tables ---------------------------------------------------------------------
-    cols = ["DOF", "engine sympy", "engine symengine", "derive_system", "formal (symbolic)",
-            "crosscheck", "Lagrange form", "Lagrange matrices", "Kane form", "Kane matrices"]
-    keys = ["engine_sympy", "engine_symengine", "derive_system", "formal", "crosscheck",
+    cols = ["DOF", "engine", "derive_system", "formal (symbolic)", "crosscheck",
+            "Lagrange form", "Lagrange matrices", "Kane form", "Kane matrices"]
+    keys = ["engine", "derive_system", "formal", "crosscheck",
             "lagrange_form", "lagrange_total", "kane_form", "kane_total"]
     t1 = Table("Symbolic derivation: median wall time per vehicle (cold sympy cache)", cols)
     for r in results:
@@ -377,18 +358,16 @@ def run(*, quick: bool = False, progress=None) -> Section:
     if skipped:
         t1.notes.append("skipped: " + "; ".join(skipped))
     t2 = Table("Symbolic derivation: speed-up of the energy engine (ratios of medians)",
-               ["DOF", "Lagrange form / sympy", "Lagrange form / symengine",
-                "Lagrange matrices / sympy", "Kane form / sympy", "Kane matrices / sympy",
-                "formal / sympy"])
+               ["DOF", "Lagrange form / engine", "Lagrange matrices / engine",
+                "Kane form / engine", "Kane matrices / engine", "formal / engine"])
 
     def ratio(r, a, b):
         return r[a] / r[b] if r.get(a) and r.get(b) else None
 
     for r in results:
         t2.rows.append([r["n_dof"]] + [fmt_ratio(ratio(r, a, b)) for a, b in (
-            ("lagrange_form", "engine_sympy"), ("lagrange_form", "engine_symengine"),
-            ("lagrange_total", "engine_sympy"), ("kane_form", "engine_sympy"),
-            ("kane_total", "engine_sympy"), ("formal", "engine_sympy"))])
+            ("lagrange_form", "engine"), ("lagrange_total", "engine"),
+            ("kane_form", "engine"), ("kane_total", "engine"), ("formal", "engine"))])
     t3 = Table("Symbolic derivation: growth exponent (log-log slope of time against DOF)",
                ["candidate", "exponent", "sizes"])
     for k, label in zip(keys, cols[1:], strict=True):
@@ -401,29 +380,21 @@ def run(*, quick: bool = False, progress=None) -> Section:
     # -- targets ---------------------------------------------------------------------
     with_ref = [r for r in results if r.get("lagrange_form")]
     if with_ref:
-        worst = min(with_ref, key=lambda r: r["lagrange_form"] / r["engine_sympy"])
+        worst = min(with_ref, key=lambda r: r["lagrange_form"] / r["engine"])
         at23 = next((r for r in with_ref if r["n_dof"] == 23), None)
-        k = worst["lagrange_form"] / worst["engine_sympy"]
+        k = worst["lagrange_form"] / worst["engine"]
         txt = f"min {fmt_ratio(k)} (at {worst['n_dof']} DOF)"
         if at23:
-            txt += f"; {fmt_ratio(at23['lagrange_form'] / at23['engine_sympy'])} at 23 DOF"
-        sec.targets.append(Target("engine (sympy) vs LagrangesMethod", ">= 20x", txt, k >= 20))
-        if se:
-            k2 = min(r["lagrange_form"] / r["engine_symengine"] for r in with_ref)
-            txt2 = f"min {fmt_ratio(k2)}"
-            if at23:
-                txt2 += f"; {fmt_ratio(at23['lagrange_form'] / at23['engine_symengine'])} " \
-                        f"at 23 DOF"
-            sec.targets.append(Target("engine (symengine) vs LagrangesMethod", ">= 100x",
-                                      txt2, k2 >= 100))
+            txt += f"; {fmt_ratio(at23['lagrange_form'] / at23['engine'])} at 23 DOF"
+        sec.targets.append(Target("engine vs LagrangesMethod", ">= 20x", txt, k >= 20))
+        note = "the issue's target for an optional faster backend"
+        sec.targets.append(Target("engine vs LagrangesMethod", ">= 100x", txt, k >= 100,
+                                  note + (", met without one" if k >= 100 else "")))
     at23 = next((r for r in results if r["n_dof"] == 23), None)
     if at23:
         cc = at23["crosscheck"]
         fresh = None if quick else _fresh_process_crosscheck(SYMBOLIC_SIZES[4])
         note = f"first call in a fresh process: {fmt_time(fresh)}" if fresh else ""
-        if at23.get("crosscheck_symengine"):
-            note += ("; " if note else "") + \
-                f"with the symengine backend {fmt_time(at23['crosscheck_symengine'])}"
         sec.targets.append(Target("symbolic cross-check, 23 DOF", "<= 0.5 s", fmt_time(cc),
                                   cc <= 0.5, note))
         sec.data["crosscheck_23_fresh_process_s"] = fresh

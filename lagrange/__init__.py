@@ -6,10 +6,8 @@ mass-spring-damper system (sympy expressions) with its coordinates, and it
 returns ``M q'' + B q' + C q = Kh h + Bh h'`` as a :class:`LinearEOM`.
 """
 
-from .engine import BACKENDS, LinearEOM, derive
+from .engine import LinearEOM, derive
 from .exceptions import (
-    BackendError,
-    BackendUnavailableError,
     CoordinateError,
     EnergyFormError,
     KineticEnergyError,
@@ -19,9 +17,6 @@ from .exceptions import (
 )
 
 __all__ = [
-    "BACKENDS",
-    "BackendError",
-    "BackendUnavailableError",
     "CoordinateError",
     "EnergyFormError",
     "KineticEnergyError",

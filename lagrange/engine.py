@@ -16,12 +16,10 @@ so the matrices are read straight off the coefficients of the expanded
 energies: the coefficient of ``x_i**2`` is half a diagonal entry, that of
 ``x_i*x_j`` (i != j) a whole off-diagonal entry.  No derivative, ``subs``,
 ``simplify`` or linear solve is needed.  The energies are expanded by the
-dict polynomials of :mod:`lagrange.polynomial` (backend ``"sympy"``) or by
-symengine (backend ``"symengine"``), and each entry is built once as a
-canonical sympy expression.  Measured on a 23-DOF vehicle (8 wheels, 12
-added-mass DOF, all parameters symbolic): about 0.04 s either way, against
-about 6 s for ``sympy.physics.mechanics.LagrangesMethod`` with the dampers
-as forces.
+dict polynomials of :mod:`lagrange.polynomial`, and each entry is built once
+as a canonical sympy expression.  Measured on a 23-DOF vehicle (8 wheels, 12
+added-mass DOF, all parameters symbolic): about 15 ms, against about 5 s for
+``sympy.physics.mechanics.LagrangesMethod`` with the dampers as forces.
 """
 
 from __future__ import annotations
@@ -31,8 +29,6 @@ from dataclasses import dataclass
 from typing import Any
 
 from .exceptions import (
-    BackendError,
-    BackendUnavailableError,
     CoordinateError,
     EnergyFormError,
     KineticEnergyError,
@@ -40,12 +36,9 @@ from .exceptions import (
     MassMatrixError,
     NotLinearError,
 )
-from .polynomial import BuildCache, build, exact_product
+from .polynomial import Expander, NonPolynomial, exact_product
 
-__all__ = ["BACKENDS", "LinearEOM", "derive"]
-
-#: Names accepted by ``derive(..., backend=...)``.
-BACKENDS = ("sympy", "symengine")
+__all__ = ["LinearEOM", "derive"]
 
 # Kinds of state variable; a variable's id is kind * stride + index.
 _Q, _QD, _H, _HD = range(4)
@@ -138,8 +131,7 @@ class LinearEOM:
 
 
 def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None = None, *,
-           h: Sequence[Any] = (), hdot: Sequence[Any] | None = None,
-           backend: str = "sympy") -> LinearEOM:
+           h: Sequence[Any] = (), hdot: Sequence[Any] | None = None) -> LinearEOM:
     """Linear equations of motion from the energies, by Lagrange's equation.
 
     Applies ``d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0`` (SPEC.md section 5,
@@ -163,10 +155,6 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
         if given, must equal that.
     h, hdot : sequence, optional
         Input coordinates (prescribed motions) and their rates, same rules.
-    backend : {"sympy", "symengine"}
-        Where the energies are expanded and the coefficients collected.
-        ``"symengine"`` (optional package) is faster; the results are
-        converted back to sympy and are identical for exact coefficients.
 
     Returns
     -------
@@ -194,27 +182,23 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
         parameter is drawn 3 times uniformly from [0.5, 2] (fixed seed) and
         M must be positive definite (all leading principal minors > 0) at
         each draw: a failure is proof, a pass is evidence, not proof.
-    BackendError, BackendUnavailableError
-        Unknown backend, or symengine not installed.
     """
     import sympy
 
-    be = _backend(backend)
     v = _Variables(q, qdot, h, hdot)
     energies = {name: v.prepare(name, expr) for name, expr in (("T", T), ("Pi", Pi), ("R", R))}
     v.check_names(energies.values())
 
     n, nh = len(v.q), len(v.h)
     acc: dict[str, dict[tuple[int, int], list]] = {k: {} for k in ("M", "B", "C", "Kh", "Bh")}
-    index = {be.symbol(s): i for i, s in v.internal.items()}
-    state = frozenset(index)
+    terms = _Terms({s: i for i, s in v.internal.items()})
     for name, expr in energies.items():
-        for coeff, mono in be.terms(be.convert(expr), index, state, name, v):
-            _place(name, coeff, mono, acc, v, be)
+        for coeff, mono in terms.of(name, expr, v):
+            _place(name, coeff, mono, acc, v, terms)
 
     def build(key: str, rows: int, cols: int):
         entries = acc[key]
-        data = [[be.to_sympy(be.add(entries[(i, j)])) if (i, j) in entries else sympy.S.Zero
+        data = [[terms.add(entries[(i, j)]) if (i, j) in entries else sympy.S.Zero
                  for j in range(cols)] for i in range(rows)]
         return sympy.ImmutableMatrix(rows, cols, [e for row in data for e in row])
 
@@ -227,31 +211,32 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
 # -- placing a coefficient --------------------------------------------------
 
 def _place(name: str, coeff: Any, mono: tuple[int, ...], acc: dict, v: _Variables,
-           be: Any) -> None:
+           terms: _Terms) -> None:
     """Put one term ``coeff * prod(mono)`` of energy `name` where it belongs.
 
-    `coeff` is in the backend's form; ``be.mul(k, coeff)`` scales it by a number.
+    `coeff` is a ``(param ids, number)`` pair of :class:`_Terms`;
+    ``terms.sympy_of(coeff)`` shows it in messages.
     """
     stride = v.stride
     kinds = [k // stride for k in mono]
     if name == "T":
         if _Q in kinds:
             raise KineticEnergyError(f"T: must not depend on the coordinates q, got term "
-                                     f"{v.show(be.sympy_of(coeff), mono)}")
+                                     f"{v.show(terms.sympy_of(coeff), mono)}")
         if _QD not in kinds:
             return                      # terms in h, h' alone do not enter the equations
         if _H in kinds:
             raise KineticEnergyError(f"T: must not depend on the inputs h, got term "
-                                     f"{v.show(be.sympy_of(coeff), mono)}")
+                                     f"{v.show(terms.sympy_of(coeff), mono)}")
         if len(mono) == 1:
             return                      # c*q': d/dt(c) = 0
         if len(mono) > 2:
             raise NotLinearError(f"T: must be quadratic in the rates q', got term "
-                                 f"{v.show(be.sympy_of(coeff), mono)}")
+                                 f"{v.show(terms.sympy_of(coeff), mono)}")
         if kinds[1] == _HD:
             raise KineticEnergyError(f"T: must not couple q' with h' (the equations would "
-                                     f"need h''), got term {v.show(be.sympy_of(coeff), mono)}")
-        _square(acc["M"], coeff, mono[0] % stride, mono[1] % stride, be)
+                                     f"need h''), got term {v.show(terms.sympy_of(coeff), mono)}")
+        _square(acc["M"], coeff, mono[0] % stride, mono[1] % stride)
         return
     own, rate = (_Q, _H) if name == "Pi" else (_QD, _HD)
     other = (_QD, _HD) if name == "Pi" else (_Q, _H)
@@ -260,28 +245,33 @@ def _place(name: str, coeff: Any, mono: tuple[int, ...], acc: dict, v: _Variable
     if other[0] in kinds or other[1] in kinds:
         what = "velocities q', h'" if name == "Pi" else "coordinates q, h"
         raise EnergyFormError(f"{name}: must not depend on the {what} in a term with "
-                              f"{_KIND_NAMES[own]}, got term {v.show(be.sympy_of(coeff), mono)}")
+                              f"{_KIND_NAMES[own]}, got term {v.show(terms.sympy_of(coeff), mono)}")
     if len(mono) == 1:
         raise NotLinearError(f"{name}: a term linear in {_KIND_NAMES[own]} is a constant "
                              f"generalized force (write the energies about the static "
-                             f"equilibrium), got term {v.show(be.sympy_of(coeff), mono)}")
+                             f"equilibrium), got term {v.show(terms.sympy_of(coeff), mono)}")
     if len(mono) > 2:
         raise NotLinearError(f"{name}: must be quadratic in {_KIND_NAMES[own]}, "
-                             f"{_KIND_NAMES[rate]}, got term {v.show(be.sympy_of(coeff), mono)}")
+                             f"{_KIND_NAMES[rate]}, got term {v.show(terms.sympy_of(coeff), mono)}")
     i, j = mono[0] % stride, mono[1] % stride
     if kinds[1] == own:
-        _square(acc["C" if name == "Pi" else "B"], coeff, i, j, be)
+        _square(acc["C" if name == "Pi" else "B"], coeff, i, j)
     else:                               # q_i h_j: moves to the right-hand side
-        acc["Kh" if name == "Pi" else "Bh"].setdefault((i, j), []).append(be.mul(-1, coeff))
+        acc["Kh" if name == "Pi" else "Bh"].setdefault((i, j), []).append(_times(-1, coeff))
 
 
-def _square(entries: dict, coeff: Any, i: int, j: int, be: Any) -> None:
+def _square(entries: dict, coeff: Any, i: int, j: int) -> None:
     """Quadratic form 1/2 x^T A x: x_i**2 holds A_ii/2, x_i x_j (i < j) holds A_ij."""
     if i == j:
-        entries.setdefault((i, i), []).append(be.mul(2, coeff))
+        entries.setdefault((i, i), []).append(_times(2, coeff))
     else:
         entries.setdefault((i, j), []).append(coeff)
         entries.setdefault((j, i), []).append(coeff)
+
+
+def _times(k: int, coeff: tuple) -> tuple:
+    """A coefficient ``(param ids, number)`` scaled by the number k."""
+    return (coeff[0], exact_product(k, coeff[1]))
 
 
 # -- the variables ----------------------------------------------------------
@@ -450,45 +440,20 @@ def _check_mass(M: Any, q: tuple) -> None:
                 f"{np.linalg.det(A[:k, :k]):.6g}{at}") from None
 
 
-# -- backends -----------------------------------------------------------------
+# -- the terms of the energies -----------------------------------------------
 
-def _backend(name: str) -> Any:
-    if name == "sympy":
-        return _SympyBackend()
-    if name == "symengine":
-        return _SymengineBackend()
-    raise BackendError(f"backend: must be one of {', '.join(map(repr, BACKENDS))}, got {name!r}")
-
-
-def _not_polynomial(name: str, factor: Any, v: _Variables) -> NotLinearError:
-    import sympy
-
-    shown = sympy.sympify(factor).xreplace({s: v.user[i] for i, s in v.internal.items()})
-    return NotLinearError(f"{name}: must be a polynomial (quadratic form) in the state "
-                          f"variables, got factor {shown} (linearise first)")
-
-
-class _SympyBackend:
-    """Expand with the dict polynomials of :mod:`lagrange.polynomial`, build sympy at the end.
+class _Terms:
+    """The energies' terms by the dict polynomials of :mod:`lagrange.polynomial`.
 
     A coefficient is ``(param ids, number)`` until :meth:`add` turns a list
-    of them into one sympy expression.
+    of them into one canonical sympy expression.
     """
 
-    def __init__(self):
-        self.expander = None
+    def __init__(self, index: dict):
+        self.expander = Expander(index)
 
-    def symbol(self, s: Any) -> Any:
-        return s
-
-    def convert(self, expr: Any) -> Any:
-        return expr
-
-    def terms(self, expr: Any, index: dict, state: frozenset, name: str, v: _Variables):
-        from .polynomial import Expander, NonPolynomial
-
-        if self.expander is None:
-            self.expander = Expander(index)
+    def of(self, name: str, expr: Any, v: _Variables):
+        """``(coeff, mono)`` for each term of energy `name` with a state variable in it."""
         try:
             poly = self.expander.poly(expr)
         except NonPolynomial as exc:
@@ -497,130 +462,21 @@ class _SympyBackend:
             if mono and n != 0:
                 yield (params, n), mono
 
-    def mul(self, a: Any, b: Any) -> Any:
-        return (b[0], exact_product(a, b[1]))
-
     def add(self, xs: list) -> Any:
+        """The sum of coefficients `xs` as one sympy expression."""
         terms: dict = {}
         for key, n in xs:
             terms[key] = terms.get(key, 0) + n
         return self.expander.coefficient(terms)
 
-    def sympy_of(self, coeff: Any) -> Any:
+    def sympy_of(self, coeff: tuple) -> Any:
+        """One coefficient as a sympy expression."""
         return self.add([coeff])
 
-    def to_sympy(self, x: Any) -> Any:
-        return x
 
+def _not_polynomial(name: str, factor: Any, v: _Variables) -> NotLinearError:
+    import sympy
 
-class _SymengineBackend:
-    """Expand with symengine; read the terms and build sympy coefficients as the sympy backend.
-
-    Only the expansion happens in symengine: the coefficients are rebuilt
-    from their numbers and parameter factors by :func:`lagrange.polynomial.build`,
-    with the caller's own sympy symbols (assumptions kept).
-    """
-
-    def __init__(self):
-        try:
-            import symengine
-        except ImportError:
-            raise BackendUnavailableError(
-                "backend: 'symengine' needs the symengine package (pip install symengine, "
-                "or the project's [fast] extra); use backend='sympy'") from None
-        import sympy
-
-        self.se = symengine
-        self.sympy = sympy
-        self.by_name: dict = {}         # symbol name -> the caller's sympy symbol
-        self.param_id: dict = {}        # symengine factor -> id
-        self.params: list = []          # id -> sympy object
-        self.cache = BuildCache()       # of lagrange.polynomial.build
-
-    def symbol(self, s: Any) -> Any:
-        return self.se.sympify(s)
-
-    def convert(self, expr: Any) -> Any:
-        for s in expr.free_symbols:
-            if self.by_name.setdefault(s.name, s) != s:
-                raise BackendError(f"backend: 'symengine' needs distinct symbol names, "
-                                   f"got two symbols named {s.name}")
-        try:
-            return self.se.sympify(expr)
-        except Exception as exc:    # symengine raises its own types for unknown objects
-            raise BackendError(f"backend: 'symengine' cannot convert {expr} ({exc}); "
-                               f"use backend='sympy'") from None
-
-    def _param(self, f: Any) -> int:
-        k = self.param_id.get(f)
-        if k is None:
-            k = self.param_id[f] = len(self.params)
-            obj = self.by_name[f.name] if f.is_Symbol else self.sympy.sympify(f)
-            self.params.append(obj if f.is_Symbol else obj.xreplace(self._restore()))
-        return k
-
-    def _restore(self) -> dict:
-        """Plain symbols back to the caller's symbols that carry assumptions."""
-        return {self.sympy.Symbol(n): s for n, s in self.by_name.items()
-                if self.sympy.Symbol(n) != s}
-
-    def terms(self, expr: Any, index: dict, state: frozenset, name: str, v: _Variables):
-        expr = self.se.expand(expr)
-        # one dict lookup classifies a symbol factor: (is state, id)
-        gens = {f: (True, k) for f, k in index.items()}
-        for f in expr.free_symbols:
-            if f not in gens:
-                gens[f] = (False, self._param(f))
-        get = gens.get
-        for term in (expr.args if expr.is_Add else (expr,)):
-            num: Any = 1
-            key, mono = [], []
-            for f in (term.args if term.is_Mul else (term,)):
-                g = get(f)
-                if g is not None:
-                    (mono if g[0] else key).append(g[1])
-                    continue
-                if f.is_Number:
-                    num = num * _se_number(f, self)
-                    continue
-                if f.is_Pow:
-                    base, exp = f.args
-                    g = get(base)
-                    if g is not None and exp.is_Integer and int(exp) > 0:
-                        (mono if g[0] else key).extend([g[1]] * int(exp))
-                        continue
-                if f.free_symbols & state:
-                    raise _not_polynomial(name, self.sympy.sympify(f), v)
-                key.append(self._param(f))
-            if mono and num != 0:
-                yield (tuple(sorted(key)), num), tuple(sorted(mono))
-
-    def mul(self, a: Any, b: Any) -> Any:
-        return (b[0], exact_product(a, b[1]))
-
-    def add(self, xs: list) -> Any:
-        terms: dict = {}
-        for key, n in xs:
-            terms[key] = terms.get(key, 0) + n
-        return build(terms, self.params, self.cache)
-
-    def sympy_of(self, coeff: Any) -> Any:
-        return self.add([coeff])
-
-    def to_sympy(self, x: Any) -> Any:
-        return x
-
-
-def _se_number(f: Any, be: _SymengineBackend) -> Any:
-    """A symengine number as int, Fraction or float."""
-    from fractions import Fraction
-
-    if f.is_Integer:
-        return int(f)
-    if f.is_Rational:
-        p, q = f.get_num_den()
-        return Fraction(int(p), int(q))
-    if f.is_Float:
-        return float(f)
-    raise BackendError(f"backend: 'symengine' gave the number {f}, which lagrange cannot "
-                       f"read; use backend='sympy'")
+    shown = sympy.sympify(factor).xreplace({s: v.user[i] for i, s in v.internal.items()})
+    return NotLinearError(f"{name}: must be a polynomial (quadratic form) in the state "
+                          f"variables, got factor {shown} (linearise first)")

@@ -14,8 +14,6 @@ __all__ = [
     "KineticEnergyError",
     "EnergyFormError",
     "MassMatrixError",
-    "BackendError",
-    "BackendUnavailableError",
 ]
 
 
@@ -46,11 +44,3 @@ class EnergyFormError(LagrangeError):
 
 class MassMatrixError(LagrangeError):
     """M is not symmetric positive definite (for positive parameter values)."""
-
-
-class BackendError(LagrangeError):
-    """An unknown backend, or one that cannot represent the input."""
-
-
-class BackendUnavailableError(BackendError, ImportError):
-    """The requested backend's package is not installed."""

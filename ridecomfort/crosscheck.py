@@ -206,8 +206,8 @@ def _numeric_differences(name: str, a, b, x: LinearSystem, y: LinearSystem,
     return [(int(i), int(j)) for i, j in zip(*np.nonzero(bad), strict=True)], worst
 
 
-def crosscheck(vehicle: Vehicle, *, symbolic: bool = False, rtol: float = DEFAULT_RTOL,
-               backend: str = "sympy") -> CrosscheckReport:
+def crosscheck(vehicle: Vehicle, *, symbolic: bool = False,
+               rtol: float = DEFAULT_RTOL) -> CrosscheckReport:
     """Formal block assembly against the energy derivation, entry by entry.
 
     Parameters
@@ -217,8 +217,6 @@ def crosscheck(vehicle: Vehicle, *, symbolic: bool = False, rtol: float = DEFAUL
         Compare in the symbols of SPEC.md section 6, exactly (default: numbers).
     rtol : float, optional
         Numeric tolerance (module docstring).
-    backend : {"sympy", "symengine"}, optional
-        The energy engine's backend.
 
     Returns
     -------
@@ -228,12 +226,12 @@ def crosscheck(vehicle: Vehicle, *, symbolic: bool = False, rtol: float = DEFAUL
     from .energy import derive_system
 
     formal = assemble(vehicle, symbolic=symbolic)
-    derived = derive_system(vehicle, symbolic=symbolic, backend=backend)
+    derived = derive_system(vehicle, symbolic=symbolic)
     return compare(formal, derived, rtol=rtol)
 
 
-def check_against(vehicle: Vehicle, matrix_file, *, rtol: float = DEFAULT_RTOL,
-                  backend: str = "sympy") -> CrosscheckReport:
+def check_against(vehicle: Vehicle, matrix_file, *,
+                  rtol: float = DEFAULT_RTOL) -> CrosscheckReport:
     """Matrices from a paper or another program against the energy derivation.
 
     Research validation: the user's matrices (a
@@ -251,7 +249,6 @@ def check_against(vehicle: Vehicle, matrix_file, *, rtol: float = DEFAULT_RTOL,
         From :func:`ridecomfort.matrixfile.read_matrices`; rows in any order
         when it names them with ``dof``.
     rtol : float, optional
-    backend : {"sympy", "symengine"}, optional
 
     Returns
     -------
@@ -265,7 +262,7 @@ def check_against(vehicle: Vehicle, matrix_file, *, rtol: float = DEFAULT_RTOL,
 
     given = align(matrix_file, vehicle.dof, vehicle.inputs)
     symbolic = bool(given.free_symbols)
-    derived = derive_system(vehicle, symbolic=symbolic, backend=backend)
+    derived = derive_system(vehicle, symbolic=symbolic)
     names = given.given
     if symbolic:
         mats = {k: given.matrix(k) for k in names}

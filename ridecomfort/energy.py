@@ -155,8 +155,7 @@ def _road(h: tuple, hdot: tuple, vehicle: Vehicle, name: str) -> tuple:
     return h[k], hdot[k]
 
 
-def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
-                  backend: str = "sympy") -> LinearSystem:
+def derive_system(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     """``M q'' + B q' + C q = Kh h + Bh h'`` of a vehicle from its energies (Lagrange).
 
     Parameters
@@ -165,8 +164,6 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
     symbolic : bool, optional
         Entries in the symbols of SPEC.md section 6 (sympy ImmutableMatrix)
         instead of numbers (float ndarray, SI units).  Default False.
-    backend : {"sympy", "symengine"}, optional
-        Passed to :func:`lagrange.derive`.
 
     Returns
     -------
@@ -179,7 +176,7 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
     from lagrange import derive
 
     E = energies(vehicle, symbolic=symbolic)
-    eom = derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot, backend=backend)
+    eom = derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
     mats = {name: getattr(eom, name) for name in ("M", "B", "C", "Kh", "Bh")}
     if not symbolic:
         mats = {name: np.array(mat.tolist(), dtype=float).reshape(mat.shape)
@@ -189,7 +186,7 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
                         vehicle=vehicle)
 
 
-def equations(vehicle: Vehicle, *, symbolic: bool = True, backend: str = "sympy") -> tuple:
+def equations(vehicle: Vehicle, *, symbolic: bool = True) -> tuple:
     """The differential equations of motion, one ``sympy.Eq`` per DOF, in DOF order.
 
     Each reads ``sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) = sum_k (Kh_ik h_k + Bh_ik h_k')``
@@ -201,7 +198,6 @@ def equations(vehicle: Vehicle, *, symbolic: bool = True, backend: str = "sympy"
     vehicle : Vehicle
     symbolic : bool, optional
         Coefficients in the symbols of SPEC.md section 6 (default True) or numbers.
-    backend : {"sympy", "symengine"}, optional
 
     Returns
     -------
@@ -210,4 +206,4 @@ def equations(vehicle: Vehicle, *, symbolic: bool = True, backend: str = "sympy"
     from lagrange import derive
 
     E = energies(vehicle, symbolic=symbolic)
-    return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot, backend=backend).equations()
+    return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot).equations()

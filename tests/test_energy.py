@@ -249,16 +249,6 @@ def test_symbolic_equals_numeric_after_substitution(make):
         close(a, getattr(num, name))
 
 
-def test_symengine_backend_gives_the_same_system():
-    pytest.importorskip("symengine")
-    v = everything()
-    a = derive_system(v, symbolic=True)
-    b = derive_system(v, symbolic=True, backend="symengine")
-    for name in MATS:
-        assert getattr(a, name) == getattr(b, name), name
-    close(derive_system(v, backend="symengine").C, derive_system(v).C)
-
-
 # -- structure ------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name", example_names())

@@ -1,4 +1,4 @@
-"""lagrange.derive on textbook systems with known equations, its refusals, its backends."""
+"""lagrange.derive on textbook systems with known equations, and its refusals."""
 
 import pytest
 import sympy as sp
@@ -7,7 +7,6 @@ from hypothesis import strategies as st
 from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
 from lagrange import (
-    BackendError,
     CoordinateError,
     EnergyFormError,
     KineticEnergyError,
@@ -173,39 +172,11 @@ def test_agrees_with_sympy_lagranges_method():
     assert sp.expand(eom.Kh - Kh_ref) == zero(3, 1)
 
 
-# -- backends ------------------------------------------------------------------
-
-def test_symengine_backend_gives_identical_results():
-    pytest.importorskip("symengine")
-    n = 5
-    xs = sp.symbols(f"x0:{n}")
-    vs = sp.symbols(f"v0:{n}")
-    hs, hds = sp.symbols("h0:2"), sp.symbols("hd0:2")
-    ms, ks, cs, ls = sp.symbols(f"m0:{n}"), sp.symbols(f"k0:{n}"), sp.symbols(f"c0:{n}"), \
-        sp.symbols(f"l0:{n}")
-    T = sum(half * ms[i] * (vs[i] + ls[i] * vs[(i + 1) % n]) ** 2 for i in range(n))
-    Pi = sum(half * ks[i] * (xs[i] - ls[i] * xs[i - 1]) ** 2 for i in range(n)) \
-        + half * ks[0] * (xs[0] - hs[0]) ** 2 + half * ks[1] * (xs[2] - 3 * hs[1] / 2) ** 2
-    R = sum(half * cs[i] * (vs[i] - vs[i - 1]) ** 2 for i in range(n)) \
-        + half * cs[2] * (vs[3] - hds[1]) ** 2
-    a = derive(T, Pi, R, xs, vs, h=hs, hdot=hds)
-    b = derive(T, Pi, R, xs, vs, h=hs, hdot=hds, backend="symengine")
-    for name in ("M", "B", "C", "Kh", "Bh"):
-        assert getattr(a, name) == getattr(b, name), name
-        assert isinstance(getattr(b, name), sp.ImmutableMatrix)
-
-
-def test_symengine_keeps_symbol_assumptions():
-    pytest.importorskip("symengine")
+def test_symbol_assumptions_are_kept():
     m, k = sp.symbols("m k", positive=True)
-    eom = derive(half * m * v1**2, half * k * x1**2, 0, [x1], [v1], backend="symengine")
-    assert eom.M[0, 0] is m or eom.M[0, 0] == m
+    eom = derive(half * m * v1**2, half * k * x1**2, 0, [x1], [v1])
+    assert eom.M[0, 0] == m and eom.M[0, 0].is_positive
     assert eom.C[0, 0] == k and eom.C[0, 0].is_positive
-
-
-def test_unknown_backend():
-    with pytest.raises(BackendError, match="backend: must be one of"):
-        derive(*chain(), [x1, x2], [v1, v2], backend="maple")
 
 
 # -- refusals ------------------------------------------------------------------
@@ -298,7 +269,7 @@ def test_energy_must_be_an_expression_not_text():
 
 def test_every_refusal_is_a_value_error():
     for cls in (CoordinateError, NotLinearError, KineticEnergyError, EnergyFormError,
-                MassMatrixError, BackendError):
+                MassMatrixError):
         assert issubclass(cls, ValueError)
 
 
@@ -379,14 +350,3 @@ def test_energies_with_opaque_parameter_factors():
     ref = sp.expand(sp.diff(Pi, x1, 2))
     assert sp.expand(eom.C[0, 0] - ref) == 0
 
-
-def test_missing_symengine_is_a_clear_error(monkeypatch):
-    import sys
-
-    from lagrange import BackendUnavailableError
-
-    monkeypatch.setitem(sys.modules, "symengine", None)     # import now raises ImportError
-    with pytest.raises(BackendUnavailableError, match="needs the symengine package"):
-        derive(*chain(), [x1, x2], [v1, v2], backend="symengine")
-    assert issubclass(BackendUnavailableError, ImportError)
-    assert issubclass(BackendUnavailableError, ValueError)
