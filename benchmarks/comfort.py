@@ -109,7 +109,7 @@ def run(*, quick: bool = False, progress=None) -> Section:
         est, times = [], []
         for k in range(seeds):
             t0 = time.perf_counter()
-            est.append(_time_aw2(s, v, T0, 1000 + k))
+            est.append(_time_aw2(s, v, T0, 1000 * n + k))   # own seeds per size
             times.append(time.perf_counter() - t0)
         est = np.array(est)
         sigma_aw = 0.5 * est.std(ddof=1) / est.mean()   # relative std of a_w = sqrt(a_w^2)

@@ -387,9 +387,13 @@ def run(*, quick: bool = False, progress=None) -> Section:
         if at23:
             txt += f"; {fmt_ratio(at23['lagrange_form'] / at23['engine'])} at 23 DOF"
         sec.targets.append(Target("engine vs LagrangesMethod", ">= 20x", txt, k >= 20))
-        note = "the issue's target for an optional faster backend"
-        sec.targets.append(Target("engine vs LagrangesMethod", ">= 100x", txt, k >= 100,
-                                  note + (", met without one" if k >= 100 else "")))
+        # the issue sets its reference point at 23 DOF; without that size (--quick), the min
+        k100 = at23["lagrange_form"] / at23["engine"] if at23 else k
+        note = ("the issue's target for an optional faster backend, judged at its reference "
+                "point (23 DOF)" if at23 else "the issue's target for an optional faster "
+                "backend; no 23-DOF run, judged on the min")
+        sec.targets.append(Target("engine vs LagrangesMethod", ">= 100x", txt, k100 >= 100,
+                                  note + (", met without one" if k100 >= 100 else "")))
     at23 = next((r for r in results if r["n_dof"] == 23), None)
     if at23:
         cc = at23["crosscheck"]

@@ -65,7 +65,8 @@ def exact_product(a: Any, b: Any) -> Any:
 
 
 def _times(scale: Any, scaled: tuple[Any, dict]) -> tuple[Any, dict]:
-    return _exact(scale * scaled[0]), scaled[1]
+    s = scaled[0]
+    return (scale if s == 1 and type(s) is int else _exact(scale * s)), scaled[1]
 
 
 def _scale(p: dict, scale: Any) -> dict:
@@ -164,7 +165,13 @@ class Expander:
             scale, out = _times(scale, self._scaled(args[0]))
             for a in args[1:]:
                 s, p = self._scaled(a)
-                scale, out = _exact(scale * s), _mul(out, p)
+                out = _mul(out, p)
+                if s != 1 or type(s) is not int:
+                    scale = _exact(scale * s)
+            if type(scale) is int and scale != 1:
+                # an int (the -1 of a difference) is cheap to multiply in, and a sum
+                # whose terms then share the scale 1 keeps one group
+                scale, out = 1, {key: scale * n for key, n in out.items()}
             return scale, out
         if e.is_Pow:
             base, exp = e.args
