@@ -58,7 +58,7 @@ def _frequency_aw(s, v, points: int, spectrum) -> float:
     from ridecomfort.frequency import frequency_grid, road_psd_response
 
     f = frequency_grid(N_MIN * SPEED, N_MAX * SPEED, points)
-    r = road_psd_response(s, v, f, speed=SPEED, spectrum=spectrum, outputs=[CHANNEL])
+    r = road_psd_response(s, f, speed=SPEED, spectrum=spectrum, vehicle=v, outputs=[CHANNEL])
     return math.sqrt(trapezoid(r.psd[:, 0] * np.abs(weighting("Wk", f)) ** 2, f))
 
 

@@ -39,9 +39,11 @@ from typing import Any
 import numpy as np
 
 from .exceptions import InputError
+from .fit import vehicle_of
 from .statespace import output_map
 from .system import LinearSystem
 from .validate import positive
+from .vehicle import Vehicle
 
 __all__ = [
     "FrequencyResponse",
@@ -134,7 +136,11 @@ class ResponsePSD:
 
 
 def _frequencies(freqs_hz: Any) -> np.ndarray:
-    f = np.atleast_1d(np.asarray(freqs_hz, dtype=float))
+    try:
+        f = np.atleast_1d(np.asarray(freqs_hz, dtype=float))
+    except (TypeError, ValueError):
+        raise InputError(f"frequencies: expected a 1-D array of frequencies in Hz, got "
+                         f"{type(freqs_hz).__name__} {freqs_hz!r:.60}") from None
     if f.ndim != 1 or f.size == 0:
         raise InputError(f"frequencies: expected a 1-D array of frequencies in Hz, got shape "
                          f"{f.shape}")
@@ -270,8 +276,15 @@ def wheelbase_filter(vehicle, freqs_hz: Any, *, speed: float, tracks: str = "bot
     return P, names
 
 
-def road_frequency_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: float,
-                            outputs: Any = "displacement",
+def _road_frequencies(freqs_hz: Any) -> None:
+    """Refuse a Vehicle where the frequencies go (the former positional vehicle argument)."""
+    if isinstance(freqs_hz, Vehicle):
+        raise InputError("freqs_hz: expected frequencies in Hz, got a Vehicle; the vehicle is "
+                         "the keyword vehicle= (default: system.vehicle)")
+
+
+def road_frequency_response(system: LinearSystem, freqs_hz: Any, *, speed: float,
+                            vehicle: Vehicle | None = None, outputs: Any = "displacement",
                             tracks: str = "both") -> FrequencyResponse:
     """Frequency response from the track profile(s) to the outputs at speed v.
 
@@ -282,18 +295,34 @@ def road_frequency_response(system: LinearSystem, vehicle, freqs_hz: Any, *, spe
     ----------
     system : LinearSystem
         The vehicle's system (its inputs in the vehicle's wheel order).
-    vehicle : Vehicle
-        For the wheel positions.
-    freqs_hz : array_like, Hz
+    freqs_hz : array_like, shape (n_freq,), Hz
+        All >= 0.
     speed : float, m/s
+        v > 0.
+    vehicle : Vehicle, optional
+        The vehicle the system describes: axle positions (wheelbase delay
+        ``tau_j = (x_front - x_j) / v``, SPEC.md section 8), wheel sides
+        (tracks) and wheel positions for the channels.  Default:
+        ``system.vehicle``, the description the system was built from.
     outputs : as :func:`frequency_response`
     tracks : {"both", "left", "right", "separate"}
+        As :func:`wheelbase_filter`.
 
     Returns
     -------
     FrequencyResponse
         Inputs ``("road",)`` (or the tracks): output per metre of profile height.
+
+    Raises
+    ------
+    InputError
+        No `vehicle` and no ``system.vehicle``; a vehicle the system does not
+        fit (road inputs, number of coordinates: :func:`ridecomfort.fit.vehicle_of`);
+        a Vehicle given as `freqs_hz` (the vehicle is the keyword ``vehicle=``);
+        a speed that is not a finite number > 0; bad frequencies or tracks.
     """
+    _road_frequencies(freqs_hz)
+    vehicle = vehicle_of(system, vehicle, where="road_frequency_response")
     P, names = wheelbase_filter(vehicle, freqs_hz, speed=speed, tracks=tracks,
                                 inputs=tuple(system.inputs))
     fr = frequency_response(system, freqs_hz, outputs=outputs, vehicle=vehicle)
@@ -365,23 +394,27 @@ class _Iso8608:
         return isotropic_coherence(n, self.track_width)
 
 
-def road_psd_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: float,
-                      spectrum: Any, outputs: Any = "displacement") -> ResponsePSD:
+def road_psd_response(system: LinearSystem, freqs_hz: Any, *, speed: float, spectrum: Any,
+                      vehicle: Vehicle | None = None,
+                      outputs: Any = "displacement") -> ResponsePSD:
     """Response PSD and r.m.s. to a random road given by its spatial spectrum.
 
     Parameters
     ----------
     system : LinearSystem
-    vehicle : Vehicle
-    freqs_hz : array_like, Hz, all > 0
+    freqs_hz : array_like, shape (n_freq,), Hz, all > 0
         The band; the r.m.s. integrates over it (use a fine grid).
     speed : float, m/s
+        v > 0.
     spectrum : object with ``psd(n)`` and ``coherence(n)``
         ``psd(n)``: one-sided displacement PSD ``Gd(n)`` of each track, m³,
         n in cycles/m; ``coherence(n)``: ``rho(n) = G_LR(n) / Gd(n)`` in
         [-1, 1], the real cross-spectral density of the two tracks over
         their PSD (e.g. :class:`ridecomfort.road.Iso8608Spectrum`, which is
         band-limited to its lines).
+    vehicle : Vehicle, optional
+        Default: ``system.vehicle``, the description the system was built
+        from (as :func:`road_frequency_response`).
     outputs : as :func:`frequency_response`
 
     Returns
@@ -389,7 +422,15 @@ def road_psd_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: fl
     ResponsePSD
         With the temporal spectral matrix ``[[G, rho G], [rho G, G]]``,
         ``G(f) = Gd(f / v) / v`` (ISO 8608:2016, Annex C: n = f / v).
+
+    Raises
+    ------
+    InputError
+        As :func:`road_frequency_response`; also a frequency <= 0 Hz, a
+        spectrum whose PSD or coherence is out of range in the band.
     """
+    _road_frequencies(freqs_hz)
+    vehicle = vehicle_of(system, vehicle, where="road_psd_response")
     v = positive("speed", speed, unit="m/s")
     f = _frequencies(freqs_hz)
     if (f <= 0).any():
@@ -413,13 +454,13 @@ def road_psd_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: fl
     F[:, 0, 0] = root
     F[:, 1, 0] = rho * root
     F[:, 1, 1] = np.sqrt(np.clip(1.0 - rho**2, 0.0, None)) * root
-    tr = road_frequency_response(system, vehicle, f, speed=v, outputs=outputs,
+    tr = road_frequency_response(system, f, speed=v, vehicle=vehicle, outputs=outputs,
                                  tracks="separate")
     return _psd_result(tr, np.abs(tr.H @ F) ** 2 @ np.ones(2), S)
 
 
-def iso8608_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: float,
-                     road_class: str, tracks: str = "isotropic",
+def iso8608_response(system: LinearSystem, freqs_hz: Any, *, speed: float, road_class: str,
+                     vehicle: Vehicle | None = None, tracks: str = "isotropic",
                      track_width: float | None = None,
                      outputs: Any = "displacement") -> ResponsePSD:
     """Response PSD and r.m.s. to an ISO 8608 road of class A-H.
@@ -427,13 +468,16 @@ def iso8608_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: flo
     Parameters
     ----------
     system : LinearSystem
-    vehicle : Vehicle
-    freqs_hz : array_like, Hz, all > 0
+    freqs_hz : array_like, shape (n_freq,), Hz, all > 0
         The band of the r.m.s.
     speed : float, m/s
+        v > 0.
     road_class : str
         ``"A"`` ... ``"H"``: ``Gd(n) = Gd(n0) (n / n0)^-2``, n0 = 0.1 cycles/m
         (:func:`ridecomfort.road.iso8608_psd`).
+    vehicle : Vehicle, optional
+        Default: ``system.vehicle``, the description the system was built
+        from (as :func:`road_frequency_response`).
     tracks : {"isotropic", "identical", "independent"}
         The left/right relation of :mod:`ridecomfort.road`: coherence
         ``rho(n) = 2 pi n B K1(2 pi n B)`` (isotropic surface), 1, or 0.
@@ -446,9 +490,18 @@ def iso8608_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: flo
     Returns
     -------
     ResponsePSD
+
+    Raises
+    ------
+    InputError
+        As :func:`road_psd_response`; also an unknown class or tracks, a
+        track width that is not a finite number > 0 m.
     """
     from .road import TRACK_MODES as ROAD_TRACKS
     from .road import iso8608_psd
+
+    _road_frequencies(freqs_hz)
+    vehicle = vehicle_of(system, vehicle, where="iso8608_response")
 
     iso8608_psd(1.0, road_class)  # validates the class
     c = str(road_class).strip().upper()
@@ -460,5 +513,5 @@ def iso8608_response(system: LinearSystem, vehicle, freqs_hz: Any, *, speed: flo
     if not (np.isfinite(track_width) and track_width > 0):
         raise InputError(f"track_width: must be > 0 m, got {track_width!r}")
     spectrum = _Iso8608(c, tracks, float(track_width))
-    return road_psd_response(system, vehicle, freqs_hz, speed=speed, spectrum=spectrum,
+    return road_psd_response(system, freqs_hz, speed=speed, spectrum=spectrum, vehicle=vehicle,
                              outputs=outputs)

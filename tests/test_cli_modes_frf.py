@@ -74,7 +74,7 @@ def test_frf_json_equals_the_api(run):
     f = np.array(data["frequency_hz"])
     assert_allclose(f, np.geomspace(0.5, 30, 40), rtol=1e-14)
     vehicle = load_example("car")
-    fr = road_frequency_response(assemble(vehicle), vehicle, f, speed=20.0,
+    fr = road_frequency_response(assemble(vehicle), f, vehicle=vehicle, speed=20.0,
                                  outputs=["body.z", "a1.z:acc"])
     names = [c["name"] for c in data["channels"]]
     assert names == ["body.z", "a1.z:acc"]
@@ -101,7 +101,7 @@ def test_frf_rms_to_an_iso_road(run):
 
     v = load_example("half-car")
     f = frequency_grid(0.5, 30.0, 8001, spacing="linear")
-    ref = iso8608_response(assemble(v), v, f, speed=20.0, road_class="C", outputs=["body.z"])
+    ref = iso8608_response(assemble(v), f, speed=20.0, road_class="C", outputs=["body.z"])
     c = data["channels"][0]
     assert c["rms"] == pytest.approx(ref.rms[0], rel=1e-12) and c["rms_unit"] == "m"
     status, text, _ = run("frf", "--example", "half-car", "--speed", "20", "--fmax", "30",

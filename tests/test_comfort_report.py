@@ -70,7 +70,7 @@ def _lines(road, system, vehicle, speed, channels, weightings):
     keys = sorted(comp)
     f = np.array([k[0] for k in keys]) * speed
     coef = np.array([comp[k] for k in keys])
-    tr = road_frequency_response(system, vehicle, f, speed=speed, outputs=list(channels),
+    tr = road_frequency_response(system, f, vehicle=vehicle, speed=speed, outputs=list(channels),
                                  tracks="separate")
     Y = np.einsum("fot,ft->fo", tr.H, coef)
     W = np.stack([weighting(w, f) for w in weightings], axis=1)
@@ -155,7 +155,7 @@ def test_frequency_grid_is_converged_and_the_band_is_the_road_band(random_pair):
     vehicle = load_example("car")
     f = np.linspace(*g.band_hz, 40_001)
     road = random_pair[0]
-    r = road_psd_response(assemble(vehicle), vehicle, f, speed=SPEED, spectrum=road.spectrum,
+    r = road_psd_response(assemble(vehicle), f, speed=SPEED, spectrum=road.spectrum,
                           outputs=list(freq.channels))
     ref = np.sqrt(simpson(r.psd * np.abs(weighting("Wk", f))[:, None] ** 2, x=f, axis=0))
     assert_allclose([p.axis("z").a_w for p in freq.points], ref, rtol=1e-9)
@@ -261,7 +261,7 @@ def test_sine_road_a_w_is_w_times_h_times_amplitude_over_root_two(car, track):
     assert rep.record.settle > 2.75 / v + settling_time(system, weightings=("Wk", "We"))
     f0 = v / lam
     axes = [a for p in rep.points for a in p.axes]
-    tr = road_frequency_response(system, vehicle, [f0], speed=v,
+    tr = road_frequency_response(system, [f0], vehicle=vehicle, speed=v,
                                  outputs=[a.channel for a in axes], tracks=track)
     ref = [abs(weighting(a.weighting, f0)) * abs(tr.H[0, k, 0]) * A / math.sqrt(2)
            for k, a in enumerate(axes)]
@@ -406,3 +406,16 @@ def test_vehicle_defaults_to_the_one_the_system_was_built_from():
         comfort_report(dataclasses.replace(system, vehicle=None), road, speed=20.0)
     with pytest.raises(InputError, match="give vehicle="):
         comfort_report(None, road, speed=20.0)
+
+
+def test_a_vehicle_that_does_not_fit_the_system_is_refused():
+    """The comfort report checks the vehicle against the system as simulate does."""
+    car = load_example("car")
+    system = assemble(car)
+    road = iso8608("C", seed=0)
+    half = load_example("half-car")
+    for method in ("frequency", "time"):
+        with pytest.raises(InputError, match=r"^comfort: the system \(inputs h1L, h1R, h2L, "
+                           r"h2R; 8 DOF\) does not fit the vehicle \(inputs h1, h2; "):
+            comfort_report(system, road, vehicle=half, speed=20.0, method=method,
+                           duration=1.0)

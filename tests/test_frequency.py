@@ -84,7 +84,7 @@ def test_static_limit_lifts_everything_by_h0():
 
         v = load_example(name)
         s = assemble(v)
-        fr = road_frequency_response(s, v, [0.0], speed=10.0)
+        fr = road_frequency_response(s, [0.0], vehicle=v, speed=10.0)
         H = fr.H[0, :, 0]
         expected = [1.0 if d.endswith(".z") else 0.0 for d in s.dof]
         assert_allclose(H, expected, rtol=0, atol=1e-12), name
@@ -145,7 +145,7 @@ def test_wheelbase_notches_of_a_symmetric_plane_car():
     wheelbase = 2 * a
     f_bounce = [(2 * k + 1) * speed / (2 * wheelbase) for k in range(3)]
     f_pitch = [k * speed / wheelbase for k in (1, 2, 3)]
-    fr = road_frequency_response(s, v, f_bounce + f_pitch, speed=speed)
+    fr = road_frequency_response(s, f_bounce + f_pitch, vehicle=v, speed=speed)
     z, pitch = np.abs(fr.response("body.z", "road")), np.abs(fr.response("body.pitch", "road"))
     single = np.abs(frequency_response(s, f_bounce + f_pitch).H)  # per axle, no filter
     assert (z[:3] <= 1e-12 * single[:3, 0, :].max()).all()
@@ -163,7 +163,7 @@ def test_notch_moves_with_speed_on_the_car_example():
     s = assemble(v)
     for speed in (5.0, 25.0):
         f = np.linspace(0.5, 20.0, 50)
-        fr = road_frequency_response(s, v, f, speed=speed)
+        fr = road_frequency_response(s, f, vehicle=v, speed=speed)
         per = frequency_response(s, f).H
         L = 1.20 + 1.55
         expected = per[:, :, 0] + per[:, :, 1] * np.exp(-2j * math.pi * f * L / speed)[:, None]
@@ -197,7 +197,7 @@ def test_iso8608_rms_against_quadrature():
     s = assemble(v)
     speed, fmin, fmax = 20.0, 0.5, 30.0
     f = np.linspace(fmin, fmax, 20001)
-    res = iso8608_response(s, v, f, speed=speed, road_class="C", tracks="identical")
+    res = iso8608_response(s, f, vehicle=v, speed=speed, road_class="C", tracks="identical")
     assert res.psd.shape == (f.size, s.n_dof)
     for dof in ("body.z", "body.pitch", "w1.z"):
         ref = _quad_rms(s, v, speed, lambda n: iso8608_psd(n, "C"), fmin, fmax, dof)
@@ -212,9 +212,9 @@ def test_coherence_scales_bounce_of_a_symmetric_car():
     s = assemble(v)
     f = np.linspace(0.5, 20.0, 400)
     speed = 15.0
-    same = iso8608_response(s, v, f, speed=speed, road_class="B", tracks="identical")
-    indep = iso8608_response(s, v, f, speed=speed, road_class="B", tracks="independent")
-    iso = iso8608_response(s, v, f, speed=speed, road_class="B", tracks="isotropic",
+    same = iso8608_response(s, f, vehicle=v, speed=speed, road_class="B", tracks="identical")
+    indep = iso8608_response(s, f, vehicle=v, speed=speed, road_class="B", tracks="independent")
+    iso = iso8608_response(s, f, vehicle=v, speed=speed, road_class="B", tracks="isotropic",
                            track_width=1.5)
     from ridecomfort.road import isotropic_coherence
 
@@ -239,7 +239,7 @@ def test_response_psd_single_track_and_shape_check():
     v = plane_car()
     s = assemble(v)
     f = np.linspace(0.5, 5.0, 11)
-    tr = road_frequency_response(s, v, f, speed=10.0)
+    tr = road_frequency_response(s, f, vehicle=v, speed=10.0)
     G = np.full(f.size, 1e-4)
     res = response_psd(tr, G)
     assert_allclose(res.psd, np.abs(tr.H[:, :, 0]) ** 2 * 1e-4, rtol=1e-13)
@@ -256,8 +256,8 @@ def test_road_psd_response_accepts_the_road_spectrum():
     road = iso8608("C", seed=1, tracks="isotropic", track_width=1.5)
     speed = 20.0
     f = np.linspace(0.1, 80.0, 800)  # n up to 4 cycles/m, beyond the band's 2.83
-    res = road_psd_response(s, v, f, speed=speed, spectrum=road.spectrum)
-    ref = iso8608_response(s, v, f, speed=speed, road_class="C", track_width=1.5)
+    res = road_psd_response(s, f, vehicle=v, speed=speed, spectrum=road.spectrum)
+    ref = iso8608_response(s, f, vehicle=v, speed=speed, road_class="C", track_width=1.5)
     inside = (f / speed >= road.spectrum.n_min) & (f / speed <= road.spectrum.n_max)
     assert_allclose(res.psd[inside], ref.psd[inside], rtol=1e-12)
     assert not res.psd[~inside].any()
@@ -267,7 +267,7 @@ def test_road_psd_response_accepts_the_road_spectrum():
 def test_bad_speed(speed):
     v = plane_car()
     with pytest.raises(InputError, match="speed"):
-        road_frequency_response(assemble(v), v, [1.0], speed=speed)
+        road_frequency_response(assemble(v), [1.0], vehicle=v, speed=speed)
 
 
 @pytest.mark.parametrize(("fmin", "fmax", "points", "match"), [
@@ -288,14 +288,14 @@ def test_bad_frequencies_and_tracks():
     with pytest.raises(InputError, match="frequencies"):
         frequency_response(s, [-1.0])
     with pytest.raises(InputError, match="tracks"):
-        road_frequency_response(s, v, [1.0], speed=3.0, tracks="middle")
+        road_frequency_response(s, [1.0], vehicle=v, speed=3.0, tracks="middle")
     other = symmetric_spatial_car()
-    with pytest.raises(InputError, match="do not match"):
-        road_frequency_response(s, other, [1.0], speed=3.0)
+    with pytest.raises(InputError, match="does not fit the vehicle"):
+        road_frequency_response(s, [1.0], vehicle=other, speed=3.0)
     with pytest.raises(InputError, match="class"):
-        iso8608_response(s, v, [1.0], speed=3.0, road_class="Z")
+        iso8608_response(s, [1.0], vehicle=v, speed=3.0, road_class="Z")
     with pytest.raises(InputError, match="> 0 Hz"):
-        iso8608_response(s, v, [0.0, 1.0], speed=3.0, road_class="A")
+        iso8608_response(s, [0.0, 1.0], vehicle=v, speed=3.0, road_class="A")
 
 
 def test_grid_endpoints():
@@ -311,7 +311,7 @@ def test_derived_channels_in_the_frequency_domain():
     f = np.array([0.0, 1.1, 8.0])
     w = 2 * math.pi * f
     names = ["body@x=0.5,y=0.3:acc", "w2R:travel", "w1L:tire_force"]
-    fr = road_frequency_response(s, v, f, speed=12.0, outputs=names + ["displacement"],
+    fr = road_frequency_response(s, f, vehicle=v, speed=12.0, outputs=names + ["displacement"],
                                  tracks="separate")
     assert fr.units[:3] == ("m/s²", "m", "N")
     q = {d: fr.response(d) for d in s.dof}
@@ -325,5 +325,124 @@ def test_derived_channels_in_the_frequency_domain():
     force = (2.0e5 + 1j * w[:, None] * 50.0) * (h - q["w1L.z"])
     assert_allclose(fr.response(names[2]), force, rtol=1e-12, atol=1e-9)
     # static: on one profile under both tracks nothing deflects
-    both = road_frequency_response(s, v, [0.0], speed=12.0, outputs=names[1:])
+    both = road_frequency_response(s, [0.0], vehicle=v, speed=12.0, outputs=names[1:])
     assert_allclose(both.H, 0.0, atol=1e-9)
+
+
+# --------------------------------------------------------------------------- which vehicle
+
+_ROAD_CALLS = {
+    "road_frequency_response": lambda s, f, **kw: road_frequency_response(
+        s, f, speed=15.0, outputs=["body.z:acc", "w1L:travel", "w2R:tire_force"],
+        tracks="separate", **kw),
+    "road_psd_response": lambda s, f, **kw: road_psd_response(
+        s, f, speed=15.0, spectrum=_spectrum(), outputs=["body.z:acc", "w1L:travel"], **kw),
+    "iso8608_response": lambda s, f, **kw: iso8608_response(
+        s, f, speed=15.0, road_class="C", outputs=["body.z:acc", "w1L:travel"], **kw),
+}
+
+
+def _spectrum():
+    from ridecomfort.road import iso8608
+
+    return iso8608("C", seed=0, track_width=1.5).spectrum
+
+
+@pytest.mark.parametrize("name", list(_ROAD_CALLS))
+def test_vehicle_defaults_to_the_one_the_system_was_built_from(name):
+    """No vehicle= reads system.vehicle: the very same arrays as passing it."""
+    from ridecomfort.examples import load_example
+
+    v = load_example("car")
+    s = assemble(v)
+    assert s.vehicle is v
+    f = np.geomspace(0.5, 30.0, 57)
+    call = _ROAD_CALLS[name]
+    a, b = call(s, f), call(s, f, vehicle=v)
+    if name == "road_frequency_response":
+        assert a.inputs == b.inputs == ("left", "right")
+        np.testing.assert_array_equal(a.H, b.H)
+        assert np.abs(a.H).min() > 0
+    else:
+        np.testing.assert_array_equal(a.psd, b.psd)
+        np.testing.assert_array_equal(a.rms, b.rms)
+        assert (a.rms > 0).all()
+    assert a.outputs == b.outputs and a.units == b.units
+
+
+@pytest.mark.parametrize("name", list(_ROAD_CALLS))
+def test_a_system_without_vehicle_needs_vehicle(name):
+    """A system built from matrices (or with its vehicle dropped) and no vehicle=."""
+    import dataclasses
+
+    call = _ROAD_CALLS[name]
+    bare = dataclasses.replace(assemble(symmetric_spatial_car()), vehicle=None)
+    for s in (quarter_car(), bare):
+        assert s.vehicle is None
+        with pytest.raises(InputError, match=rf"^{name}: give vehicle=\.\.\., the description "
+                           r"the system was built from \(axle positions for the wheelbase "
+                           r"delay\)$"):
+            call(s, [1.0, 2.0])
+    # with the vehicle given it works again, and equals the assembled system's own
+    v = symmetric_spatial_car()
+    np.testing.assert_array_equal(
+        _values(call(bare, [1.0, 2.0], vehicle=v)), _values(call(assemble(v), [1.0, 2.0])))
+
+
+def _values(result):
+    return result.H if hasattr(result, "H") else result.psd
+
+
+@pytest.mark.parametrize("name", list(_ROAD_CALLS))
+def test_a_vehicle_that_does_not_fit_the_system(name):
+    call = _ROAD_CALLS[name]
+    plane = assemble(plane_car(unsprung=True))          # inputs h1, h2; 4 DOF
+    spatial = assemble(symmetric_spatial_car())         # inputs h1L, h1R, h2L, h2R; 7 DOF
+    # other road inputs
+    with pytest.raises(InputError, match=rf"^{name}: the system \(inputs h1L, h1R, h2L, h2R; "
+                       r"7 DOF\) does not fit the vehicle \(inputs h1, h2; 4 DOF\)$"):
+        call(spatial, [1.0], vehicle=plane_car(unsprung=True))
+    # the same road inputs, other coordinates (no wheel masses)
+    with pytest.raises(InputError, match=rf"^{name}: the system \(inputs h1, h2; 4 DOF\) does "
+                       r"not fit the vehicle \(inputs h1, h2; 2 DOF\)$"):
+        call(plane, [1.0], vehicle=plane_car())
+
+
+def test_vehicle_of():
+    from ridecomfort.fit import vehicle_of
+
+    v = plane_car()
+    s = assemble(v)
+    other = plane_car(a1=1.0)                           # same inputs and DOF: it fits
+    assert vehicle_of(s) is v
+    assert vehicle_of(s, other) is other
+    with pytest.raises(InputError, match="^simulate: give vehicle="):
+        vehicle_of(quarter_car(), where="simulate")
+    with pytest.raises(InputError, match="^vehicle: the system .* does not fit"):
+        vehicle_of(s, symmetric_spatial_car())
+
+
+@pytest.mark.parametrize("name", list(_ROAD_CALLS))
+def test_the_former_positional_vehicle_is_refused(name):
+    """``f(system, vehicle, freqs, ...)`` no longer exists: loud errors, never a result."""
+    v = symmetric_spatial_car()
+    s = assemble(v)
+    fn = {"road_frequency_response": road_frequency_response,
+          "road_psd_response": road_psd_response, "iso8608_response": iso8608_response}[name]
+    kw = {"road_frequency_response": {},
+          "road_psd_response": {"spectrum": _spectrum()},
+          "iso8608_response": {"road_class": "C"}}[name]
+    # the vehicle where the frequencies go
+    with pytest.raises(InputError, match=r"^freqs_hz: expected frequencies in Hz, got a "
+                       r"Vehicle; the vehicle is the keyword vehicle= \(default: "
+                       r"system\.vehicle\)$"):
+        fn(s, v, speed=10.0, **kw)
+    # the whole former call: one positional argument too many
+    with pytest.raises(TypeError, match=rf"{name}\(\) takes 2 positional arguments but 3"):
+        fn(s, v, [1.0, 2.0], speed=10.0, **kw)
+
+
+def test_frequencies_that_are_not_numbers():
+    with pytest.raises(InputError, match="frequencies: expected a 1-D array of frequencies "
+                       "in Hz, got str 'fast'"):
+        frequency_response(quarter_car(), "fast")

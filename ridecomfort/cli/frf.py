@@ -119,16 +119,15 @@ def run(args: argparse.Namespace) -> int:
     system = assemble(vehicle)
     channels = args.channels or ["body.z"]
     freqs = frequency_grid(args.fmin, args.fmax, args.points)
-    fr = road_frequency_response(system, vehicle, freqs, speed=args.speed, outputs=channels,
+    fr = road_frequency_response(system, freqs, speed=args.speed, outputs=channels,
                                  tracks=args.track)
     H = fr.H[:, :, 0]
     mag, phase = np.abs(H), np.degrees(np.angle(H))
     rms = None
     if args.road_class is not None:
         fine = frequency_grid(args.fmin, args.fmax, RMS_POINTS, spacing="linear")
-        rms = iso8608_response(system, vehicle, fine, speed=args.speed,
-                               road_class=args.road_class, tracks=args.tracks,
-                               outputs=channels)
+        rms = iso8608_response(system, fine, speed=args.speed, road_class=args.road_class,
+                               tracks=args.tracks, outputs=channels)
 
     out = {
         "vehicle": vehicle.name,

@@ -97,6 +97,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..exceptions import InputError
+from ..fit import vehicle_of
 from ..validate import positive
 from .metrics import (
     COMFORT_FACTORS,
@@ -679,7 +680,7 @@ def _weighted_psd(system, vehicle, road, f, speed, channels, names) -> np.ndarra
     """``|W|^2 S_y`` at f for every channel, shape (n_freq, n_channels)."""
     from ..frequency import road_frequency_response
 
-    tr = road_frequency_response(system, vehicle, f, speed=speed, outputs=list(channels),
+    tr = road_frequency_response(system, f, speed=speed, vehicle=vehicle, outputs=list(channels),
                                  tracks="separate")
     S = np.sum(np.abs(tr.H @ _spectral_factor(road, f, speed)) ** 2, axis=2)
     W2 = np.empty_like(S)
@@ -739,12 +740,13 @@ def _units(system, vehicle, channels) -> dict[str, str]:
 
 
 def _vehicle(system, vehicle):
-    """The vehicle given, else the one `system` was built from."""
-    if vehicle is None:
-        vehicle = getattr(system, "vehicle", None)
-    if vehicle is None:
-        raise InputError("comfort: give vehicle=..., the description the system was built from")
-    return vehicle
+    """The vehicle given, else the one `system` was built from; checked to fit `system`."""
+    if system is None:
+        if vehicle is None:
+            raise InputError("comfort: give vehicle=..., the vehicle to assemble when system "
+                             "is None")
+        return vehicle
+    return vehicle_of(system, vehicle, where="comfort")
 
 
 def _system(system, vehicle):
