@@ -50,6 +50,7 @@ import numpy as np
 
 from .channels import channel_matrices, derived_channels, dof_channels
 from .exceptions import InputError
+from .fit import vehicle_of
 from .road import Road, wheel_inputs, wheel_offsets, wheel_tracks
 from .validate import positive
 
@@ -302,13 +303,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     dt = float(dt)
     if getattr(system, "symbolic", False):
         system = system.numeric()
-    vehicle = vehicle if vehicle is not None else getattr(system, "vehicle", None)
-    if vehicle is None:
-        raise InputError("simulate: give vehicle=..., the description the system was built "
-                         "from (axle positions for the wheelbase delay)")
-    if tuple(system.inputs) != tuple(vehicle.inputs) or len(system.dof) != len(vehicle.dof):
-        raise InputError(f"simulate: the system (inputs {', '.join(system.inputs)}) does not "
-                         f"fit the vehicle (inputs {', '.join(vehicle.inputs)})")
+    vehicle = vehicle_of(system, vehicle, where="simulate")
     names = tuple(derived_channels(system, vehicle) if channels is None else channels)
     cm = channel_matrices(system, vehicle, names)
     M, B, C, Kh, Bh, Minv, A, E = _state_form(system)
