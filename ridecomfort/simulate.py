@@ -165,10 +165,46 @@ def _state_form(system):
     return M, B, C, Kh, Bh, Minv, A, E
 
 
+#: Padé [13/13] coefficients b_0 ... b_13 and the largest 1-norm theta_13 for which
+#: it meets double precision (Higham 2005, Table 2.3 and eq. 2.3).
+_PADE13 = (64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
+           1187353796428800.0, 129060195264000.0, 10559470521600.0, 670442572800.0,
+           33522128640.0, 1323241920.0, 40840800.0, 960960.0, 16380.0, 182.0, 1.0)
+_THETA13 = 5.371920351148152
+
+
+def _expm(X: np.ndarray) -> np.ndarray:
+    """Matrix exponential by scaling and squaring with the [13/13] Padé approximant.
+
+    The algorithm of N. J. Higham, "The scaling and squaring method for the
+    matrix exponential revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005,
+    pp. 1179-1193 (Algorithm 2.3, degree 13 only), in numpy alone.  It is
+    here, not ``scipy.linalg.expm``, because numpy and scipy link separate
+    OpenBLAS builds with separate thread pools: alternating between them, as
+    a simulation does (scipy's exponential, numpy's products), made
+    ``simulate`` 2 to 10 times slower on a 2-core machine (measured in
+    ``benchmarks/``; the test suite checks this function against scipy's).
+    """
+    b = _PADE13
+    norm = float(np.linalg.norm(X, 1))
+    s = max(0, math.ceil(math.log2(norm / _THETA13))) if norm > _THETA13 else 0
+    X = X / 2.0**s
+    eye = np.eye(X.shape[0])
+    X2 = X @ X
+    X4 = X2 @ X2
+    X6 = X2 @ X4
+    U = X @ (X6 @ (b[13] * X6 + b[11] * X4 + b[9] * X2)
+             + b[7] * X6 + b[5] * X4 + b[3] * X2 + b[1] * eye)
+    V = X6 @ (b[12] * X6 + b[10] * X4 + b[8] * X2) + b[6] * X6 + b[4] * X4 + b[2] * X2 \
+        + b[0] * eye
+    F = np.linalg.solve(V - U, V + U)
+    for _ in range(s):
+        F = F @ F
+    return F
+
+
 def _hold(A: np.ndarray, E: np.ndarray, dt: float):
     """Phi and G0..G3 of the cubic (third-order) hold discretisation (module docstring)."""
-    from scipy.linalg import expm
-
     ns, ni = E.shape
     big = np.zeros((ns + 4 * ni, ns + 4 * ni))
     big[:ns, :ns] = A * dt
@@ -176,7 +212,7 @@ def _hold(A: np.ndarray, E: np.ndarray, dt: float):
     for j in range(3):
         lo = ns + j * ni
         big[lo:lo + ni, lo + ni:lo + 2 * ni] = np.eye(ni)
-    F = expm(big)
+    F = _expm(big)
     return F[:ns, :ns], [F[:ns, ns + j * ni:ns + (j + 1) * ni] for j in range(4)]
 
 

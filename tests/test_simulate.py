@@ -112,6 +112,41 @@ def test_level_stretches_filled_by_doubling_equal_the_sample_by_sample_recursion
     assert np.max(np.abs(x - ref) / peak) < 1e-10
 
 
+def test_own_matrix_exponential_against_exact_values_and_scipy():
+    """simulate's numpy-only expm (Higham 2005, Padé 13) is as accurate as scipy's."""
+    from scipy.linalg import expm
+
+    from ridecomfort.simulate import _expm, _state_form
+
+    # exact values: a rotation (skew matrix), a diagonal, a nilpotent Jordan block, zero
+    for angle in (1e-3, 0.7, 3.0, 50.0):
+        R = _expm(np.array([[0.0, -angle], [angle, 0.0]]))
+        ref = np.array([[math.cos(angle), -math.sin(angle)], [math.sin(angle), math.cos(angle)]])
+        assert_allclose(R, ref, rtol=0, atol=1e-13 * max(1.0, angle))
+    d = np.array([-30.0, -1.0, 0.0, 0.5, 4.0])
+    assert_allclose(_expm(np.diag(d)), np.diag(np.exp(d)), rtol=1e-13, atol=0)
+    J = np.diag(np.ones(3), 1)                          # exp = I + J + J²/2 + J³/6
+    assert_allclose(_expm(2.0 * J), np.eye(4) + 2 * J + 2 * J @ J + (4 / 3) * J @ J @ J,
+                    rtol=1e-15, atol=1e-15)
+    assert_allclose(_expm(np.zeros((3, 3))), np.eye(3), rtol=0, atol=2.3e-16)   # 1 ulp
+    # scipy's on random matrices of 1-norm 1e-4 ... 1e3 and on the vehicles' own hold matrices
+    rng = np.random.default_rng(7)
+    cases = [scale * rng.standard_normal((n, n)) / n for n in (3, 12, 40)
+             for scale in (1e-4, 0.3, 5.0, 80.0, 1e3)]
+    for name in example_names():
+        *_, A, E = _state_form(assemble(load_example(name)))
+        for dt in (1e-3, 0.05):
+            zero = np.zeros((E.shape[1], A.shape[0] + E.shape[1]))
+            cases.append(np.block([[A * dt, E * dt], [zero]]))
+    # the exponential's relative condition number is at least ||X||, so two good
+    # implementations differ by some eps ||X|| (seen: up to 11 eps max(1, ||X||_1))
+    eps = np.finfo(float).eps
+    for X in cases:
+        ref = expm(X)
+        norm = np.linalg.norm(X, 1)
+        assert np.abs(_expm(X) - ref).max() <= 50 * eps * max(1.0, norm) * np.abs(ref).max(), norm
+
+
 def _relative_errors(a, b):
     out = []
     for name in ("q", "qd", "qdd", "values"):
