@@ -239,21 +239,20 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
     ndarray, shape (n_states, n_t)
     """
     Phi, G = _hold(A, E, dt)
-    coeffs = _hermite(h, hd, dt)
     n_t = h.shape[1]
     x = np.zeros((A.shape[0], n_t))
     x[:, 0] = x0
     if n_t == 1:
         return x
-    active = np.zeros(n_t - 1, dtype=bool)
-    for c in coeffs:
-        active |= np.any(c != 0.0, axis=0)
+    level = ~(np.any(h != 0.0, axis=0) | np.any(hd != 0.0, axis=0))   # per sample
+    active = ~(level[:-1] & level[1:])                                 # per interval
     bounds = np.concatenate([[0], np.flatnonzero(np.diff(active)) + 1, [n_t - 1]])
     powers = [Phi]                      # Phi^(2^i)
     for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
         # intervals a ... b-1, which give the samples a+1 ... b
         if active[a]:
-            forcing = sum(g @ c[:, a:b] for g, c in zip(G, coeffs, strict=True))
+            coeffs = _hermite(h[:, a:b + 1], hd[:, a:b + 1], dt)
+            forcing = sum(g @ c for g, c in zip(G, coeffs, strict=True))
             xk = x[:, a]
             for k in range(b - a):
                 xk = Phi @ xk + forcing[:, k]
