@@ -23,9 +23,10 @@ that is ``x' = A x + E h``.  Methods:
     1998, sec. 6.3, one polynomial order further).  Exact for a piecewise-cubic
     road, such as the half-cosine transitions between samples to O(dt⁴); where
     the road's slope jumps (a linearly interpolated measured profile), O(dt²)
-    near the kink.  Over level stretches of road (h = 0 under every wheel,
-    before and after a bump) the response is free and is filled by powers of
-    ``Phi`` (doubling) instead of sample by sample.
+    near the kink.  Where the road under every wheel keeps one height (level
+    road around a bump, the plateau after a ramp) the response relaxes freely
+    to the equilibrium and is filled by powers of ``Phi`` (doubling) instead
+    of sample by sample.
 ``rk45``, ``dop853``
     Runge-Kutta (the paper's method) through :func:`scipy.integrate.solve_ivp`
     on the exact continuous h(t), tight tolerances, steps no longer than dt,
@@ -227,12 +228,15 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
                     dt: float, x0: np.ndarray) -> np.ndarray:
     """The state at every sample by the cubic-hold discretisation (module docstring).
 
-    Where the road under every wheel is level at height 0 over a stretch of
-    samples (before and after a bump), the input terms vanish and the
-    response is free, ``x[a + j] = Phi^j x[a]``: it is filled by doubling,
-    ``x[a + m : a + 2m] = Phi^m x[a : a + m]`` with ``Phi^m`` from repeated
-    squaring, a few matrix products instead of one per sample.  Elsewhere
-    ``x[k+1] = Phi x[k] + sum_j G_j c_j[k]`` sample by sample.
+    Where the road under every wheel stays at one height over a stretch of
+    samples (level road before and after a bump, the plateau after a ramp),
+    the input is constant, ``x[k+1] = Phi x[k] + G0 h_c``, and the response
+    relaxes freely towards the equilibrium ``x* = (I - Phi)^-1 G0 h_c``:
+    ``x[a + j] - x* = Phi^j (x[a] - x*)``.  That is filled by doubling,
+    ``y[a + m : a + 2m] = Phi^m y[a : a + m]`` with ``Phi^m`` from repeated
+    squaring, a few matrix products instead of one per sample (and none at
+    rest on a level road).  Elsewhere ``x[k+1] = Phi x[k] + sum_j G_j c_j[k]``
+    sample by sample.
 
     Returns
     -------
@@ -244,8 +248,9 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
     x[:, 0] = x0
     if n_t == 1:
         return x
-    level = ~(np.any(h != 0.0, axis=0) | np.any(hd != 0.0, axis=0))   # per sample
-    active = ~(level[:-1] & level[1:])                                 # per interval
+    # an interval's Hermite input is constant iff h is equal and h' zero at both ends
+    still = ~np.any(hd != 0.0, axis=0)
+    active = ~(still[:-1] & still[1:] & np.all(h[:, 1:] == h[:, :-1], axis=0))
     bounds = np.concatenate([[0], np.flatnonzero(np.diff(active)) + 1, [n_t - 1]])
     powers = [Phi]                      # Phi^(2^i)
     for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
@@ -258,15 +263,20 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
                 xk = Phi @ xk + forcing[:, k]
                 x[:, a + k + 1] = xk
             continue
-        if not x[:, a].any():
-            continue                    # at rest on a level road: stays at rest (x is 0)
-        m, i = 1, 0                     # x[:, a : a + m] is known
-        while m <= b - a:
-            if i == len(powers):
-                powers.append(powers[-1] @ powers[-1])
-            k = min(m, b - a + 1 - m)
-            x[:, a + m:a + m + k] = powers[i] @ x[:, a:a + k]
-            m, i = m + k, i + 1
+        held = G[0] @ h[:, a]
+        eq = np.linalg.solve(np.eye(Phi.shape[0]) - Phi, held) if held.any() else None
+        if eq is not None:
+            x[:, a] -= eq
+        if x[:, a].any():               # else: at the equilibrium, stays there
+            m, i = 1, 0                 # x[:, a : a + m] is known
+            while m <= b - a:
+                if i == len(powers):
+                    powers.append(powers[-1] @ powers[-1])
+                k = min(m, b - a + 1 - m)
+                x[:, a + m:a + m + k] = powers[i] @ x[:, a:a + k]
+                m, i = m + k, i + 1
+        if eq is not None:
+            x[:, a:b + 1] += eq[:, None]
     return x
 
 

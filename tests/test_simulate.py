@@ -78,36 +78,43 @@ def test_free_vibration_conserves_energy_in_the_exact_method():
 
 
 @pytest.mark.parametrize("start", ["rest", "moving"])
-def test_level_stretches_filled_by_doubling_equal_the_sample_by_sample_recursion(start):
-    """_exact_response skips the per-sample loop where the road is level; same states.
+@pytest.mark.parametrize("road", ["two bumps", "ramp, then a bump on the plateau"])
+def test_constant_input_stretches_by_doubling_equal_the_sample_by_sample_recursion(road, start):
+    """_exact_response skips the per-sample loop where the road keeps one height; same states.
 
-    Two bumps with level road before, between and after them (runs of 1 to
-    several thousand samples, so every doubling length is used), from rest
-    and from a moving state; the reference is x[k+1] = Phi x[k] + sum G_j c_j[k]
-    at every sample.  Powers of Phi by squaring differ from repeated products
-    by round-off only (about 1e-13 of the peak seen).
+    Level road before, between and after two bumps, or a ramp up to a
+    plateau that carries a bump (the response relaxes to a lifted
+    equilibrium there); runs of 1 to several thousand samples, so every
+    doubling length is used; from rest and from a moving state.  The
+    reference is x[k+1] = Phi x[k] + sum G_j c_j[k] at every sample.  Powers
+    of Phi by squaring and the equilibrium solve differ from repeated
+    products by round-off only (about 1e-13 of the peak seen).
     """
     from ridecomfort.road import wheel_inputs
     from ridecomfort.simulate import _exact_response, _hermite, _hold, _state_form
 
     v = load_example("truck-8-wheel")
     s = assemble(v)
-    road = Road.on(Bump(0.05, 0.5, 1.0) + Bump(0.03, 0.4, 41.3))
+    profile = (Bump(0.05, 0.5, 1.0) + Bump(0.03, 0.4, 41.3) if road == "two bumps"
+               else Ramp(0.08, 2.0, 1.0) + Bump(0.03, 0.4, 41.3))
     dt = 0.002
     t = time_grid(6.0, dt)
-    h, hd = wheel_inputs(road, v, 10.0, t)
+    h, hd = wheel_inputs(Road.on(profile), v, 10.0, t)
     *_, A, E = _state_form(s)
     rng = np.random.default_rng(3)
     x0 = np.zeros(A.shape[0]) if start == "rest" else 0.01 * rng.standard_normal(A.shape[0])
     x = _exact_response(A, E, h, hd, dt, x0)
     Phi, G = _hold(A, E, dt)
-    forcing = sum(g @ c for g, c in zip(G, _hermite(h, hd, dt), strict=True))
+    coeffs = _hermite(h, hd, dt)
+    forcing = sum(g @ c for g, c in zip(G, coeffs, strict=True))
     ref = np.empty_like(x)
     ref[:, 0] = x0
     for k in range(t.size - 1):
         ref[:, k + 1] = Phi @ ref[:, k] + forcing[:, k]
-    level = ~np.any(forcing != 0.0, axis=0)
-    assert level.sum() > 2000 and (~level).sum() > 100     # both kinds of stretch occur
+    constant = ~np.any(np.vstack(coeffs[1:]) != 0.0, axis=0)
+    assert constant.sum() > 2000 and (~constant).sum() > 100     # both kinds of stretch
+    if road != "two bumps":
+        assert np.any(constant & np.any(coeffs[0] != 0.0, axis=0))  # a lifted plateau
     peak = np.abs(ref).max(axis=1, keepdims=True)
     assert np.max(np.abs(x - ref) / peak) < 1e-10
 
