@@ -18,8 +18,9 @@ energies: the coefficient of ``x_i**2`` is half a diagonal entry, that of
 ``simplify`` or linear solve is needed.  The energies are expanded by the
 dict polynomials of :mod:`lagrange.polynomial`, and each entry is built once
 as a canonical sympy expression.  Measured on a 23-DOF vehicle (8 wheels, 12
-added-mass DOF, all parameters symbolic): about 15 ms, against about 5 s for
-``sympy.physics.mechanics.LagrangesMethod`` with the dampers as forces.
+added-mass DOF, all parameters symbolic): about 14 ms, against 2.5 s for
+``sympy.physics.mechanics.LagrangesMethod`` (dampers as forces) to form its
+equations and 4.7 s to the matrices (``benchmarks/symbolic.py``).
 """
 
 from __future__ import annotations
