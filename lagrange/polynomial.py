@@ -25,7 +25,7 @@ from typing import Any
 
 from sympy import Basic
 
-__all__ = ["Expander", "NonPolynomial"]
+__all__ = ["BuildCache", "Expander", "NonPolynomial", "build", "exact_product"]
 
 
 class NonPolynomial(Exception):
