@@ -50,11 +50,15 @@ The plane model drops the roll row and column and has one wheel per axle at
 y = 0.
 
 Each element (a wheel's spring and damper, a tire, a one-point mass's
-spring, a mount) places its members by these rules once per vehicle; every
-matrix is then the sum of the members weighted by the element rates - the
-sums the paper's members are made of.  A numeric vehicle keeps that layout
-(vehicles are immutable), so assembling it again costs two small matrix
-products.
+spring, a mount) places its members by these rules; every matrix is then the
+sum of the members weighted by the element rates - the sums the paper's
+members are made of.  Where a member goes, and which lever arms its factor
+multiplies (the entries of the vectors [1, -y, x] above), depend only on the
+vehicle's topology: the model, unsprung masses or not, the number of axles,
+and the kind and mount count of each added mass.  That layout is worked out
+once per topology and shared; a new vehicle only multiplies its own lever
+arms and weights the members by its own rates.  A numeric vehicle keeps its
+matrices (vehicles are immutable), so assembling it again copies them.
 """
 
 from __future__ import annotations
@@ -90,122 +94,158 @@ def assemble(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     -----
     Paper eqs. (4)-(10); the rules are in this module's docstring.  Every
     element (a wheel's spring and damper, a tire, a one-point mass's spring,
-    a mount) places its members by those rules once per vehicle; a matrix is
-    then the sum of its elements' members weighted by their rates, the sums
-    the paper's members are made of.  Numeric vehicles keep that layout, so
-    a repeated assembly is two small matrix products.
+    a mount) places its members by those rules; a matrix is then the sum of
+    its elements' members weighted by their rates, the sums the paper's
+    members are made of.  The places are worked out once per topology, the
+    numeric matrices once per vehicle: a repeated assembly copies them.
     """
     if symbolic:
-        pattern = _Pattern(vehicle, parameters(vehicle, symbolic=True))
+        layout = _layout(vehicle)
+        par = parameters(vehicle, symbolic=True)
+        M, B, C, Kh, Bh = (_to_sympy(a) for a in _fill(layout, par))
+        values = dict(par.values)
     else:
-        pattern = vehicle.__dict__.get(_CACHE)
-        if pattern is None:  # a Vehicle is immutable: its layout is built once
-            pattern = _Pattern(vehicle, parameters(vehicle))
-            vehicle.__dict__[_CACHE] = pattern
-    M, B, C, Kh, Bh = pattern.fill()
-    if symbolic:
-        M, B, C, Kh, Bh = (_to_sympy(a) for a in (M, B, C, Kh, Bh))
-    return LinearSystem(M=M, B=B, C=C, Kh=Kh, Bh=Bh, dof=vehicle.dof, inputs=vehicle.inputs,
-                        n=vehicle.n, p=vehicle.p, m=vehicle.m, method="formal",
-                        values=dict(pattern.values), vehicle=vehicle)
+        kept = vehicle.__dict__.get(_CACHE)
+        if kept is None:  # a Vehicle is immutable: its matrices are filled once
+            layout = _layout(vehicle)
+            kept = vehicle.__dict__[_CACHE] = layout, _fill(layout, parameters(vehicle))
+        layout, matrices = kept
+        M, B, C, Kh, Bh = (a.copy() for a in matrices)
+        values = {}
+    # the names and block sizes follow from the topology, as the layout does (SPEC-4)
+    return LinearSystem(M=M, B=B, C=C, Kh=Kh, Bh=Bh, dof=layout.dof, inputs=layout.inputs,
+                        n=layout.n, p=layout.p, m=layout.m, method="formal", values=values,
+                        vehicle=vehicle)
 
 
-_CACHE = "_formal_pattern"
+_CACHE = "_formal_matrices"
 
 
-class _Pattern:
-    """Where each element's spring and damper rates enter M, B, C, Kh, Bh.
+def _topology(vehicle: Vehicle) -> tuple:
+    """All of the description a layout depends on: every field but the numbers.
 
-    The elements are the wheels' springs (with their dampers), the tires,
-    the one-point masses' springs and the mounts.  Each member an element
-    places by the submatrix rules of the module docstring is one triple
-    (element, flat position, factor); ``rates[0, e]`` is element e's spring
-    (N/m) and ``rates[1, e]`` its damper (N s/m).  Then
-    ``C[pos] = Σ rates[0, e] factor`` and ``B[pos] = Σ rates[1, e] factor``
-    over the triples at ``pos``: B is formed in the manner of C.
+    ``(spatial, unsprung, axle count, ((kind, mount count) of each added
+    mass, in order))``, the arguments of :class:`_Layout`, which is given
+    nothing else.  The block sizes n, p, m, the DOF and input names (SPEC.md
+    section 4: by position, kind and side) and every member's place follow
+    from it.
+    """
+    return (vehicle.spatial, vehicle.unsprung, len(vehicle.axles),
+            tuple((am.kind, len(am.mounts)) for am in vehicle.added_masses))
+
+
+_LAYOUTS: dict[tuple, _Layout] = {}   # by topology; started over past _MAX_LAYOUTS
+_MAX_LAYOUTS = 256
+
+
+def _layout(vehicle: Vehicle) -> _Layout:
+    """The layout of the vehicle's topology, shared by every vehicle that has it."""
+    topology = _topology(vehicle)
+    layout = _LAYOUTS.get(topology)
+    if layout is None:
+        layout = _Layout(*topology)
+        layout.dof, layout.inputs = vehicle.dof, vehicle.inputs     # the topology's (SPEC-4)
+        if len(_LAYOUTS) >= _MAX_LAYOUTS:
+            _LAYOUTS.clear()
+        _LAYOUTS[topology] = layout
+    return layout
+
+
+class _Layout:
+    """Where each element's members go, and which lever arms their factors multiply.
+
+    Built from the topology (:func:`_topology`) alone, never from a number, so
+    vehicles of one topology share it.  A member is (element, flat position,
+    sign, lever i, lever j) and its factor is ``sign * levers[i] *
+    levers[j]``, with ``levers`` the vehicle's :func:`_levers`:
+    ``levers[0] = 1``, then the entries after the 1 of each body-point vector
+    [1, -y, x] (plane: [1, x]) of the rules.  In the rules below a vector
+    ``G`` holds those lever numbers (its z column is lever 0), so
+    ``place(..., G, sign=-1)`` places ``-G``.  Elements are numbered as in
+    :func:`_rates`.
     """
 
-    def __init__(self, vehicle: Vehicle, par: Parameters):
-        self.spatial = spatial = par.spatial
-        self.n, self.p, self.m = n, p, m = vehicle.n, vehicle.p, vehicle.m
+    def __init__(self, spatial: bool, unsprung: bool, n_axles: int,
+                 added: tuple[tuple[str, int], ...]):
+        self.p = p = 3 if spatial else 2
+        self.n = n = sum(1 if kind == "one_point" else p for kind, _ in added)
+        W = n_axles * (2 if spatial else 1)                         # wheels
+        self.m = m = W if unsprung else 0
         self.size = n + p + m
-        self.n_inputs = n_in = len(vehicle.inputs)
-        self.symbolic = par.symbolic
-        self.values = par.values
-        dtype = object if par.symbolic else float
-        arr = self._arr = lambda items: np.array(items, dtype=dtype)
+        self.n_inputs = W
         body = n + np.arange(p)
-        self._c: list[tuple] = []        # (element, position in C, factor)
-        self._road: list[tuple] = []     # (element, position in Kh, factor)
-        springs: list = []
-        dampers: list = []
+        self._c: list[tuple] = []        # (element, position in C, sign, lever i, lever j)
+        self._road: list[tuple] = []     # (element, position in Kh, sign, lever i, lever j)
+        self.count = 0                   # elements
+        self.levers = 1                  # levers[0] is the 1
+        self.dof: tuple[str, ...] = ()   # names, set by _layout from a vehicle of the topology
+        self.inputs: tuple[str, ...] = ()
 
-        def elements(spring: list, damper: list) -> np.ndarray:
-            first = len(springs)
-            springs.extend(spring)
-            dampers.extend(damper)
-            return np.arange(first, len(springs))
+        def elements(count: int) -> np.ndarray:
+            first = self.count
+            self.count += count
+            return np.arange(first, self.count)
 
-        def rows(z, roll, pitch) -> np.ndarray:
-            """Per element, a vector over the body DOF: (count, p)."""
-            cols = [z, roll, pitch] if spatial else [z, pitch]
-            return np.stack([arr(c) for c in cols], axis=1)
+        def rows(count: int) -> np.ndarray:
+            """Lever numbers of `count` body-point vectors [1, -y, x]: (count, p)."""
+            first = self.levers
+            self.levers += count * (p - 1)
+            G = np.zeros((count, p), dtype=int)                     # z: levers[0] = 1
+            G[:, 1:] = np.arange(first, self.levers).reshape(count, p - 1)
+            return G
 
         # wheels, axle by axle, left (y = +b) then right (y = -b)
-        per_axle = 2 if spatial else 1
-        axles = [a for a in par.axles for _ in range(per_axle)]
-        wx = [a.x for a in axles]
-        wy = [y for a in par.axles for y in (a.b, -a.b)] if spatial else [0] * len(axles)
-        W = len(axles)
-        if W:
-            e = elements([a.c for a in axles], [a.k for a in axles])
-            G = rows([1] * W, [-y for y in wy], wx)                 # [1, -y_w, x_w]
-            self.c22(e, G, body)
-            if par.unsprung:
-                r = n + p + np.arange(W)
-                self.place(e, r, body, -G)                          # [c32] (eq. 9)
-                self.place(e, r, body, -G, mirror=True)             # [c23] = [c32]^T
-                self.diag(e, r)                                     # [c33]: c_w ...
-                t = elements([a.cg for a in axles], [a.kg for a in axles])
-                self.diag(t, r)                                     # ... + c_g (eq. 8)
-                self._road.append((t, r * n_in + np.arange(W), arr([1] * W)))  # kh3
-            else:                                                   # kh2: c_S [1, -y, x]
-                self._road.append((np.repeat(e, p), (body[None, :] * n_in
-                                   + np.arange(W)[:, None]).ravel(), G.ravel()))
+        e = elements(W)
+        G = rows(W)                                                 # [1, -y_w, x_w]
+        self.c22(e, G, body)
+        if unsprung:
+            r = n + p + np.arange(W)
+            self.place(e, r, body, G, sign=-1)                      # [c32] (eq. 9)
+            self.place(e, r, body, G, sign=-1, mirror=True)         # [c23] = [c32]^T
+            self.diag(e, r)                                         # [c33]: c_w ...
+            t = elements(W)
+            self.diag(t, r)                                         # ... + c_g (eq. 8)
+            self._road.append(_member(t, r * W + np.arange(W), 1, 0, 0))      # kh3
+        else:                                                       # kh2: c_S [1, -y, x]
+            pos = body[None, :] * W + np.arange(W)[:, None]
+            self._road.append(_member(e[:, None], pos, 1, 0, G))
         # added masses in order: a one-point mass has one row, a multi-point p
         first_row, at = [], 0
-        for am in par.added:
+        for kind, _ in added:
             first_row.append(at)
-            at += 1 if am.kind == "one_point" else p
-        one = [(k, am) for k, am in zip(first_row, par.added, strict=True)
-               if am.kind == "one_point"]
+            at += 1 if kind == "one_point" else p
+        one = [k for k, (kind, _) in zip(first_row, added, strict=True) if kind == "one_point"]
         if one:
-            r = np.array([k for k, _ in one])
-            e = elements([am.cc for _, am in one], [am.bc for _, am in one])
-            ey = [am.eY if spatial else 0 for _, am in one]
-            G = rows([1] * len(one), [-y for y in ey], [am.eX for _, am in one])
+            r = np.array(one)
+            e = elements(len(one))
+            G = rows(len(one))                                      # [1, -eY_i, eX_i]
             self.diag(e, r)                                         # [c11] = cc_i (eq. 6)
-            self.place(e, r, body, -G)                              # [c12] -cc [1, -eY, eX]
-            self.place(e, r, body, -G, mirror=True)                 # [c21] = [c12]^T
+            self.place(e, r, body, G, sign=-1)                      # [c12] -cc [1, -eY, eX]
+            self.place(e, r, body, G, sign=-1, mirror=True)         # [c21] = [c12]^T
             self.c22(e, G, body)
-        mounts = [(k, am, mt) for k, am in zip(first_row, par.added, strict=True)
-                  if am.kind == "multi_point" for mt in am.mounts]
+        mounts = [k for k, (kind, count) in zip(first_row, added, strict=True)
+                  if kind == "multi_point" for _ in range(count)]
         if mounts:
             K = len(mounts)
-            e = elements([mt.cc for _, _, mt in mounts], [mt.bc for _, _, mt in mounts])
-            dy = [mt.dy if spatial else 0 for _, _, mt in mounts]
-            ey = [am.eY if spatial else 0 for _, am, _ in mounts]
-            g = rows([1] * K, [-d for d in dy], [mt.dx for _, _, mt in mounts])  # own point
-            G = rows([1] * K, [-(a + d) for a, d in zip(ey, dy, strict=True)],
-                     [am.eX + mt.dx for _, am, mt in mounts])                 # body point
-            own = np.array([k for k, _, _ in mounts])[:, None] + np.arange(p)[None, :]
+            e = elements(K)
+            g = rows(K)                                             # own point [1, -dy, dx]
+            G = rows(K)                                             # body point [1, -Y, X]
+            own = np.array(mounts)[:, None] + np.arange(p)[None, :]
+            at_body = np.broadcast_to(body, (K, p))
             self.outer(e, own, own, g, g)                           # [c11] of the mount
-            self.outer(e, own, np.broadcast_to(body, (K, p)), g, G, sign=-1)  # [c12]
-            self.outer(e, np.broadcast_to(body, (K, p)), own, G, g, sign=-1)  # [c21]
+            self.outer(e, own, at_body, g, G, sign=-1)              # [c12]
+            self.outer(e, at_body, own, G, g, sign=-1)              # [c21]
             self.c22(e, G, body)
-        self.rates = np.array([springs, dampers], dtype=dtype).reshape(2, len(springs))
-        self.mass = np.diag(arr(self._masses(par)))
-        self._compile()
+        c, road = _join(self._c), _join(self._road)
+        del self._c, self._road
+        self.c_elem, self.c_pos = c[:2]
+        self.road_elem, self.road_pos = road[:2]
+        # the factors' sign, lever i, lever j: C's members, then Kh's
+        self.sign, self.i, self.j = (np.concatenate(q) for q in zip(c[2:], road[2:], strict=True))
+        self.split = len(self.c_pos)
+        # numeric: each member's place in the (element, position) arrays
+        self.c_flat = self.c_elem * self.size**2 + self.c_pos
+        self.road_flat = self.road_elem * (self.size * W) + self.road_pos
 
     # -- the submatrix rules, for a group of elements at once ---------------------
     def c22(self, e: np.ndarray, G: np.ndarray, body: np.ndarray) -> None:
@@ -218,82 +258,146 @@ class _Pattern:
 
     def outer(self, e, rows, cols, a, b, sign: int = 1) -> None:
         """Members ``sign * a_i b_j`` at (rows_i, cols_j), per element."""
-        count, p = a.shape
-        factor = a[:, :, None] * b[:, None, :]
-        if sign < 0:
-            factor = -factor
         pos = rows[:, :, None] * self.size + cols[:, None, :]
-        self._c.append((np.repeat(e, p * p), pos.ravel(), factor.ravel()))
+        self._c.append(_member(e[:, None, None], pos, sign, a[:, :, None], b[:, None, :]))
 
-    def place(self, e, rows, cols, values, *, mirror: bool = False) -> None:
-        """Members ``values[i, j]`` at (rows_i, cols_j); with `mirror` at (cols_j, rows_i)."""
-        count, p = values.shape
+    def place(self, e, rows, cols, G, *, sign: int, mirror: bool = False) -> None:
+        """Members ``sign * G[i, j]`` at (rows_i, cols_j); with `mirror` at (cols_j, rows_i)."""
         r, c = np.asarray(rows)[:, None], np.asarray(cols)[None, :]
         pos = c * self.size + r if mirror else r * self.size + c
-        self._c.append((np.repeat(e, p), pos.ravel(), values.ravel()))
+        self._c.append(_member(e[:, None], pos, sign, 0, G))
 
     def diag(self, e, rows) -> None:
-        rows = np.asarray(rows)
-        self._c.append((e, rows * (self.size + 1), self._arr([1] * len(rows))))
+        """Members 1 on the diagonal at `rows`."""
+        self._c.append(_member(e, np.asarray(rows) * (self.size + 1), 1, 0, 0))
 
-    def _masses(self, par: Parameters) -> list[Any]:
-        """Diagonal of M: [m11], [m22], [m33] (eq. 10)."""
-        def body(z, roll, pitch):
-            return [z, roll, pitch] if self.spatial else [z, pitch]
 
-        diag: list[Any] = []
-        for am in par.added:
-            diag += [am.m] if am.kind == "one_point" else body(am.m, am.Ixa, am.Iya)
-        diag += body(par.M, par.Ix, par.Iy)
-        if self.m:
-            per_axle = 2 if self.spatial else 1
-            diag += [a.mu for a in par.axles for _ in range(per_axle)]
-        return diag
+def _member(e, pos, sign: int, i, j) -> tuple[np.ndarray, ...]:
+    """Flat (element, position, sign, lever i, lever j) arrays, broadcast together."""
+    return tuple(np.ravel(a) for a in np.broadcast_arrays(e, pos, sign, i, j))
 
-    def _compile(self) -> None:
-        def join(parts):
-            if not parts:
-                return (np.zeros(0, int), np.zeros(0, int), self._arr([]))
-            return tuple(np.concatenate([q[k] for q in parts]) for k in range(3))
 
-        self._c_triples, self._road_triples = join(self._c), join(self._road)
-        if self.symbolic:
-            return
-        count = self.rates.shape[1]
-        self.members = np.zeros((count, self.size * self.size))
-        np.add.at(self.members, self._c_triples[:2], self._c_triples[2])
-        self.road = np.zeros((count, self.size * self.n_inputs))
-        np.add.at(self.road, self._road_triples[:2], self._road_triples[2])
+def _join(parts: list[tuple]) -> tuple[np.ndarray, ...]:
+    if not parts:
+        return tuple(np.zeros(0, int) for _ in range(5))
+    return tuple(np.concatenate([q[k] for q in parts]) for k in range(5))
 
-    # -- filling ---------------------------------------------------------------------
-    def fill(self) -> tuple[np.ndarray, ...]:
-        """M, B, C, Kh, Bh: each member weighted by its element's rate and summed."""
-        N, k = self.size, self.n_inputs
-        if self.symbolic:
-            C, B = self._sums(self._c_triples, N * N)
-            Kh, Bh = self._sums(self._road_triples, N * k)
-            return (self.mass.copy(), B.reshape(N, N), C.reshape(N, N), Kh.reshape(N, k),
-                    Bh.reshape(N, k))
-        B, C = (self.rates @ self.members).reshape(2, N, N)[::-1]
-        Kh, Bh = (self.rates @ self.road).reshape(2, N, k)
-        return self.mass.copy(), B, C, Kh, Bh
 
-    def _sums(self, triples, length: int) -> tuple[np.ndarray, np.ndarray]:
-        """Symbolic: the sum of rate x factor at each position, nonzero members only."""
-        import sympy
+# -- a vehicle's numbers, in the layout's order ----------------------------------------
+def _rates(par: Parameters) -> tuple[list[Any], list[Any]]:
+    """Springs (N/m) and dampers (N s/m) of the elements, numbered as in the layout.
 
-        elem, pos, factor = triples
-        out = []
-        for rates in self.rates:
-            terms: dict[int, list] = {}
-            for e, q, f in zip(elem, pos, factor, strict=True):
-                if f != 0 and rates[e] != 0:
-                    terms.setdefault(int(q), []).append(rates[e] * f)
-            flat = np.zeros(length, dtype=object)
-            for q, items in terms.items():
-                flat[q] = sympy.Add(*items)
-            out.append(flat)
-        return out[0], out[1]
+    The wheels (their springs and dampers), then with unsprung masses the
+    tires, then the one-point masses' springs, then the mounts.
+    """
+    per_axle = 2 if par.spatial else 1
+    wheels = [a for a in par.axles for _ in range(per_axle)]
+    one = [am for am in par.added if am.kind == "one_point"]
+    mounts = [mt for am in par.added if am.kind == "multi_point" for mt in am.mounts]
+    springs = [a.c for a in wheels]
+    dampers = [a.k for a in wheels]
+    if par.unsprung:
+        springs += [a.cg for a in wheels]
+        dampers += [a.kg for a in wheels]
+    springs += [am.cc for am in one] + [mt.cc for mt in mounts]
+    dampers += [am.bc for am in one] + [mt.bc for mt in mounts]
+    return springs, dampers
+
+
+def _levers(par: Parameters) -> list[Any]:
+    """``levers[0] = 1``, then -y, x (plane: x) of every body point, in the layout's order.
+
+    The wheels (left y = +b, right y = -b), the one-point masses (eX, eY),
+    the mounts at their own points (dx, dy), the mounts at the body points
+    (X, Y) = (eX + dx, eY + dy).
+    """
+    spatial = par.spatial
+    levers: list[Any] = [1]
+
+    def point(y, x) -> None:
+        if spatial:
+            levers.extend((-y, x))
+        else:
+            levers.append(x)
+
+    for a in par.axles:
+        if spatial:
+            point(a.b, a.x)
+            point(-a.b, a.x)
+        else:
+            point(0, a.x)
+    for am in par.added:
+        if am.kind == "one_point":
+            point(am.eY, am.eX)
+    mounts = [(am, mt) for am in par.added if am.kind == "multi_point" for mt in am.mounts]
+    for _, mt in mounts:
+        point(mt.dy, mt.dx)
+    for am, mt in mounts:
+        point(am.eY + mt.dy if spatial else 0, am.eX + mt.dx)
+    return levers
+
+
+def _masses(par: Parameters) -> list[Any]:
+    """Diagonal of M: [m11], [m22], [m33] (eq. 10)."""
+    def body(z, roll, pitch):
+        return [z, roll, pitch] if par.spatial else [z, pitch]
+
+    diag: list[Any] = []
+    for am in par.added:
+        diag += [am.m] if am.kind == "one_point" else body(am.m, am.Ixa, am.Iya)
+    diag += body(par.M, par.Ix, par.Iy)
+    if par.unsprung:
+        per_axle = 2 if par.spatial else 1
+        diag += [a.mu for a in par.axles for _ in range(per_axle)]
+    return diag
+
+
+def _fill(layout: _Layout, par: Parameters) -> tuple[np.ndarray, ...]:
+    """M, B, C, Kh, Bh of a vehicle from its topology's layout and its numbers `par`.
+
+    Each member the layout places is one triple (element, flat position,
+    factor); ``rates[0, e]`` is element e's spring (N/m) and ``rates[1, e]``
+    its damper (N s/m).  Then ``C[pos] = Σ rates[0, e] factor`` and
+    ``B[pos] = Σ rates[1, e] factor`` over the triples at ``pos``: B is formed
+    in the manner of C.  M is diagonal, :func:`_masses` (eq. 10).
+    """
+    N, k, count, split = layout.size, layout.n_inputs, layout.count, layout.split
+    dtype = object if par.symbolic else float
+    springs, dampers = _rates(par)
+    rates = np.array(springs + dampers, dtype=dtype).reshape(2, count)
+    levers = np.array(_levers(par), dtype=dtype)
+    sign = layout.sign.astype(object) if par.symbolic else layout.sign   # exact ±1 in sympy
+    factor = sign * levers[layout.i] * levers[layout.j]
+    M = np.zeros((N, N), dtype=dtype)
+    M.reshape(-1)[::N + 1] = _masses(par)
+    if par.symbolic:
+        C, B = _sums(rates, (layout.c_elem, layout.c_pos, factor[:split]), N * N)
+        Kh, Bh = _sums(rates, (layout.road_elem, layout.road_pos, factor[split:]), N * k)
+    else:
+        # members[e, pos]: element e's factors at pos, summed from 0.0 (np.add.at onto zeros)
+        members = np.bincount(layout.c_flat, factor[:split], minlength=count * N * N)
+        road = np.bincount(layout.road_flat, factor[split:], minlength=count * N * k)
+        C, B = rates @ members.reshape(count, N * N)
+        Kh, Bh = rates @ road.reshape(count, N * k)
+    return M, B.reshape(N, N), C.reshape(N, N), Kh.reshape(N, k), Bh.reshape(N, k)
+
+
+def _sums(rates: np.ndarray, triples, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """Symbolic: the sum of rate x factor at each position, nonzero members only."""
+    import sympy
+
+    elem, pos, factor = triples
+    out = []
+    for r in rates:
+        terms: dict[int, list] = {}
+        for e, q, f in zip(elem, pos, factor, strict=True):
+            if f != 0 and r[e] != 0:
+                terms.setdefault(int(q), []).append(r[e] * f)
+        flat = np.zeros(length, dtype=object)
+        for q, items in terms.items():
+            flat[q] = sympy.Add(*items)
+        out.append(flat)
+    return out[0], out[1]
 
 
 def _to_sympy(a: np.ndarray):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -12,7 +13,8 @@ from numpy.testing import assert_allclose
 from strategies import vehicles
 
 from ridecomfort import Vehicle
-from ridecomfort.assembly import assemble
+from ridecomfort.assembly import _layout, _topology, assemble
+from ridecomfort.energy import derive_system
 from ridecomfort.examples import example_names, load_example
 
 S = sp.Symbol
@@ -308,3 +310,141 @@ def test_total_vertical_mass_and_stiffness():
     assert_allclose(np.trace(s.M[np.ix_(z, z)]), total, rtol=1e-15)
     # the road forces of a unit lift are the tire rates
     assert_allclose(s.Kh.sum(), 2 * sum(a.tire for a in v.axles), rtol=1e-15)
+
+
+# -- one layout per topology -------------------------------------------------------
+
+def mixed(model: str = "spatial", unsprung: bool = True) -> dict:
+    """Every kind of element: 3 axles, a seat, a power unit on 4 mounts, a second seat."""
+    spatial = model == "spatial"
+
+    def side(d: dict, **spatial_only) -> dict:
+        return {**d, **spatial_only} if spatial else d
+
+    def wheel_axle(x: float, b: float, spring: float) -> dict:
+        d = side({"x": x, "spring": spring, "damper": 1.5e3, "tire": 2.2e5}, half_track=b)
+        if unsprung:
+            d.update(unsprung_mass=45.0, tire_damping=80.0)
+        return d
+
+    corners = ((0.4, 0.3), (-0.4, -0.3), (0.4, -0.3), (-0.4, 0.3))
+    mounts = [side({"dx": dx, "spring": 1e5 + 1e4 * k, "damper": 300.0 + 50 * k}, dy=dy)
+              for k, (dx, dy) in enumerate(corners)]
+    unit = side({"kind": "multi_point", "mass": 250.0, "pitch_inertia": 20.0, "x": 1.1,
+                 "mount": mounts}, roll_inertia=12.0, y=0.1)
+    body = side({"mass": 1500.0, "pitch_inertia": 2200.0}, roll_inertia=500.0)
+    return {"model": model, "unsprung": unsprung, "body": body,
+            "axle": [wheel_axle(1.3, 0.75, 3e4), wheel_axle(-0.9, 0.8, 2.5e4),
+                     wheel_axle(-1.8, 0.8, 2.8e4)],
+            "added_mass": [seat(0.3, 0.35), unit, seat(-0.6, -0.4, spring=5e4)]}
+
+
+def strip_plane(d: dict) -> dict:
+    """`seat` always sets y; the plane model has none."""
+    if d["model"] == "plane":
+        for am in d["added_mass"]:
+            am.pop("y", None)
+    return d
+
+
+def build(d: dict) -> Vehicle:
+    return Vehicle.from_dict(strip_plane(copy.deepcopy(d)))
+
+
+def assert_matches_energy_derivation(s, v: Vehicle, what: str = "") -> None:
+    """The formal matrices against the Lagrange derivation (an independent reference)."""
+    ref = derive_system(v)
+    assert s.dof == ref.dof == v.dof and s.inputs == ref.inputs == v.inputs, what
+    assert (s.n, s.p, s.m) == (v.n, v.p, v.m), what
+    for name in ("M", "B", "C", "Kh", "Bh"):
+        a, r = getattr(s, name), getattr(ref, name)
+        assert_allclose(a, r, rtol=1e-12, atol=1e-12 * np.max(np.abs(r)),
+                        err_msg=f"{what}: {name}")
+
+
+#: Fields of `mixed` that are numbers, not topology: geometry first.
+NUMBERS = [("axle", 0, "x"), ("axle", 1, "half_track"), ("added_mass", 0, "x"),
+           ("added_mass", 0, "y"), ("added_mass", 1, "x"), ("added_mass", 1, "y"),
+           ("added_mass", 1, "mount", 2, "dx"), ("added_mass", 1, "mount", 2, "dy"),
+           ("added_mass", 2, "y"), ("axle", 2, "spring"), ("axle", 1, "tire"),
+           ("added_mass", 1, "mount", 0, "damper"), ("added_mass", 0, "spring"),
+           ("added_mass", 1, "pitch_inertia"), ("axle", 0, "unsprung_mass"),
+           ("body", "mass")]
+
+
+@pytest.mark.parametrize("model", ["spatial", "plane"])
+@pytest.mark.parametrize("unsprung", [True, False])
+def test_vehicles_of_one_topology_share_the_layout_not_the_numbers(model, unsprung):
+    base_dict = mixed(model, unsprung)
+    base = build(base_dict)
+    first = assemble(base)  # builds the topology's layout, if no test did before
+    for path in NUMBERS:
+        d = strip_plane(copy.deepcopy(base_dict))
+        *where, key = path
+        table = d
+        for step in where:
+            table = table[step]
+        if key not in table:  # plane: no y, dy, half_track; reduced: no unsprung mass
+            continue
+        table[key] = table[key] * 1.1 + 0.05
+        v = Vehicle.from_dict(d)
+        assert _topology(v) == _topology(base)
+        assert _layout(v) is _layout(base)
+        s = assemble(v)
+        assert_matches_energy_derivation(s, v, f"{path}")
+        assert any(not np.array_equal(getattr(s, k), getattr(first, k))
+                   for k in ("M", "B", "C", "Kh", "Bh")), path
+
+
+def test_vehicles_of_different_topology_never_share_a_layout():
+    base = mixed()
+    unit = base["added_mass"][1]
+    three_seats = copy.deepcopy(base)   # n = 3 as for one multi-point mass, other kinds
+    three_seats["added_mass"] = [base["added_mass"][0]] * 3
+    one_unit = copy.deepcopy(base)
+    one_unit["added_mass"] = [unit]
+    more_mounts = copy.deepcopy(base)
+    more_mounts["added_mass"][1]["mount"].append({"dx": 0.0, "dy": 0.1, "spring": 9e4})
+    four_three = copy.deepcopy(base)    # 3 + 4 mounts against 4 + 3: same n, same count
+    four_three["added_mass"] = [unit, {**unit, "mount": unit["mount"][:3]}]
+    three_four = copy.deepcopy(base)
+    three_four["added_mass"] = [{**unit, "mount": unit["mount"][:3]}, unit]
+    more_axles = copy.deepcopy(base)
+    more_axles["axle"].append({**base["axle"][2], "x": -2.6})
+    reordered = copy.deepcopy(base)     # unit, seat, seat
+    reordered["added_mass"][:2] = reordered["added_mass"][1::-1]
+    no_added = copy.deepcopy(base)
+    del no_added["added_mass"]
+    variants = {"base": base, "plane": mixed("plane"), "reduced": mixed(unsprung=False),
+                "plane reduced": mixed("plane", False), "three seats": three_seats,
+                "one unit": one_unit, "more mounts": more_mounts, "4+3 mounts": four_three,
+                "3+4 mounts": three_four, "more axles": more_axles, "reordered": reordered,
+                "no added mass": no_added}
+    vehicles = {name: build(d) for name, d in variants.items()}
+    topologies = {_topology(v) for v in vehicles.values()}
+    assert len(topologies) == len(vehicles)
+    layouts = [_layout(v) for v in vehicles.values()]
+    assert len({id(layout) for layout in layouts}) == len(vehicles)
+    for name, v in vehicles.items():
+        assert_matches_energy_derivation(assemble(v), v, name)
+
+
+def test_names_symbols_and_returned_arrays_are_each_vehicles_own():
+    d = mixed()
+    renamed = copy.deepcopy(d)
+    renamed["name"] = "another vehicle"
+    renamed["added_mass"][0]["name"] = "driver"
+    for a, number in zip(renamed["axle"], (3, 1, 2), strict=True):
+        a["number"] = number
+    v, w = build(d), build(renamed)
+    assert _topology(v) == _topology(w)
+    assemble(v)
+    s = assemble(w)
+    assert s.dof == w.dof and s.inputs == w.inputs
+    c33 = assemble(w, symbolic=True).block("c33")
+    assert exact_equal(c33[0, 0], S("c3") + S("cg3"))
+    assert exact_equal(c33[2, 2], S("c1") + S("cg1"))
+    # a kept vehicle hands out copies: changing one system leaves the next alone
+    for name in ("M", "B", "C", "Kh", "Bh"):
+        getattr(s, name)[...] = -1.0
+    assert_matches_energy_derivation(assemble(w), w, "after changing a returned system")
