@@ -148,7 +148,7 @@ def run(*, quick: bool = False, progress=None) -> Section:
                        for name, key in (("again", "assemble_again"), ("new", "assemble_new"),
                                          ("lambdify", "lambdify")))
     t1.notes.append(f"growth exponent over the sweep: {growth}")
-    t1.notes.append("again = the same Vehicle object (its layout kept); new = a fresh "
+    t1.notes.append("again = the same Vehicle object (its matrices kept, copied out); new = a fresh "
                     "Vehicle object each call (dataclasses.replace, made untimed).")
     sec.tables.append(t1)
     tr = rows[0]
