@@ -365,15 +365,15 @@ def _fill(layout: _Layout, par: Parameters) -> tuple[np.ndarray, ...]:
     dtype = object if par.symbolic else float
     springs, dampers = _rates(par)
     rates = np.array(springs + dampers, dtype=dtype).reshape(2, count)
-    levers = np.array(_levers(par), dtype=dtype)
-    sign = layout.sign.astype(object) if par.symbolic else layout.sign   # exact ±1 in sympy
-    factor = sign * levers[layout.i] * levers[layout.j]
     M = np.zeros((N, N), dtype=dtype)
     M.reshape(-1)[::N + 1] = _masses(par)
     if par.symbolic:
+        factor = _factor_terms(_levers(par), layout)
         C, B = _sums(rates, (layout.c_elem, layout.c_pos, factor[:split]), N * N)
         Kh, Bh = _sums(rates, (layout.road_elem, layout.road_pos, factor[split:]), N * k)
     else:
+        levers = np.array(_levers(par), dtype=float)
+        factor = layout.sign * levers[layout.i] * levers[layout.j]
         # members[e, pos]: element e's factors at pos, summed from 0.0 (np.add.at onto zeros)
         members = np.bincount(layout.c_flat, factor[:split], minlength=count * N * N)
         road = np.bincount(layout.road_flat, factor[split:], minlength=count * N * k)
@@ -382,8 +382,36 @@ def _fill(layout: _Layout, par: Parameters) -> tuple[np.ndarray, ...]:
     return M, B.reshape(N, N), C.reshape(N, N), Kh.reshape(N, k), Bh.reshape(N, k)
 
 
+def _factor_terms(levers: list, layout: _Layout) -> list[list[tuple]]:
+    """Symbolic: each member's factor ``±lever_i lever_j`` as the factors of its monomials.
+
+    A mount's levers are sums (``eX + dx``), so the product is multiplied out
+    term by term, once for each (sign, i, j) that occurs: ``[(±1, a, b) for a
+    in lever_i's terms for b in lever_j's terms]``.
+    """
+    import sympy
+
+    parts = [lv.args if isinstance(lv, sympy.Add) else (lv,) for lv in levers]
+    sign = {1: sympy.S.One, -1: sympy.S.NegativeOne}
+    done: dict = {}
+    out = []
+    keys = zip(layout.sign.tolist(), layout.i.tolist(), layout.j.tolist(), strict=True)
+    for key in keys:
+        terms = done.get(key)
+        if terms is None:
+            s, i, j = key
+            terms = done[key] = [(sign[s], a, b) for a in parts[i] for b in parts[j]]
+        out.append(terms)
+    return out
+
+
 def _sums(rates: np.ndarray, triples, length: int) -> tuple[np.ndarray, np.ndarray]:
-    """Symbolic: the sum of rate x factor at each position, nonzero members only."""
+    """Symbolic: the sum of rate x factor at each position, nonzero members only.
+
+    Every rate is a single symbol and every factor a list of monomials
+    (:func:`_factor_terms`), so the products are monomials and their ``Add``
+    is the expanded sum in sympy's canonical form (like terms collected).
+    """
     import sympy
 
     elem, pos, factor = triples
@@ -391,8 +419,8 @@ def _sums(rates: np.ndarray, triples, length: int) -> tuple[np.ndarray, np.ndarr
     for r in rates:
         terms: dict[int, list] = {}
         for e, q, f in zip(elem, pos, factor, strict=True):
-            if f != 0 and r[e] != 0:
-                terms.setdefault(int(q), []).append(r[e] * f)
+            if r[e] != 0:
+                terms.setdefault(int(q), []).extend(sympy.Mul(r[e], *t) for t in f)
         flat = np.zeros(length, dtype=object)
         for q, items in terms.items():
             flat[q] = sympy.Add(*items)
@@ -404,4 +432,4 @@ def _to_sympy(a: np.ndarray):
     import sympy
 
     rows, cols = a.shape
-    return sympy.ImmutableMatrix(rows, cols, [sympy.expand(v) for v in a.ravel()])
+    return sympy.ImmutableMatrix(rows, cols, list(a.ravel()))
