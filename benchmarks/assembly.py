@@ -148,8 +148,8 @@ def run(*, quick: bool = False, progress=None) -> Section:
                        for name, key in (("again", "assemble_again"), ("new", "assemble_new"),
                                          ("lambdify", "lambdify")))
     t1.notes.append(f"growth exponent over the sweep: {growth}")
-    t1.notes.append("again = the same Vehicle object (its matrices kept, copied out); new = a fresh "
-                    "Vehicle object each call (dataclasses.replace, made untimed).")
+    t1.notes.append("again = the same Vehicle object (its matrices kept, copied out); "
+                    "new = a fresh Vehicle object each call (dataclasses.replace, made untimed).")
     sec.tables.append(t1)
     tr = rows[0]
     sec.targets.append(Target("numeric assembly, truck-8-wheel", "<= 20 us",
