@@ -45,9 +45,12 @@ def vehicle_of(system: Any, vehicle: Any = None, *, where: str = "vehicle") -> A
         Neither a `vehicle` nor a ``system.vehicle``: ``"simulate: give
         vehicle=..., the description the system was built from (axle
         positions for the wheelbase delay)"``.  A vehicle whose road inputs
-        (names and order, SPEC.md section 3) or number of coordinates differ
-        from the system's: ``"...: the system (inputs h1, h2; 4 DOF) does not
-        fit the vehicle (inputs h1L, h1R, h2L, h2R; 7 DOF)"``.
+        or coordinates (names and order, SPEC.md section 4) differ from the
+        system's: ``"...: the system (inputs h1, h2; 4 DOF) does not fit the
+        vehicle (inputs h1L, h1R, h2L, h2R; 7 DOF)"``.  Equal counts are not
+        enough (a car with unsprung masses and a reduced car with five seats
+        both have 8 DOF and the inputs h1L ... h2R): the message then names
+        the first coordinate that differs.
     """
     if vehicle is None:
         vehicle = getattr(system, "vehicle", None)
@@ -55,8 +58,13 @@ def vehicle_of(system: Any, vehicle: Any = None, *, where: str = "vehicle") -> A
         raise InputError(f"{where}: give vehicle=..., the description the system was built "
                          f"from (axle positions for the wheelbase delay)")
     s_in, v_in = tuple(system.inputs), tuple(vehicle.inputs)
-    s_dof, v_dof = len(system.dof), len(vehicle.dof)
+    s_dof, v_dof = tuple(system.dof), tuple(vehicle.dof)
     if s_in != v_in or s_dof != v_dof:
-        raise InputError(f"{where}: the system (inputs {', '.join(s_in)}; {s_dof} DOF) does not "
-                         f"fit the vehicle (inputs {', '.join(v_in)}; {v_dof} DOF)")
+        detail = ""
+        if s_in == v_in and len(s_dof) == len(v_dof):
+            k = next(k for k, (a, b) in enumerate(zip(s_dof, v_dof, strict=True)) if a != b)
+            detail = f": coordinate {k + 1} is {s_dof[k]} in the system, {v_dof[k]} in the vehicle"
+        raise InputError(f"{where}: the system (inputs {', '.join(s_in)}; {len(s_dof)} DOF) does "
+                         f"not fit the vehicle (inputs {', '.join(v_in)}; {len(v_dof)} DOF)"
+                         f"{detail}")
     return vehicle

@@ -420,6 +420,22 @@ def test_vehicle_of():
         vehicle_of(quarter_car(), where="simulate")
     with pytest.raises(InputError, match="^vehicle: the system .* does not fit"):
         vehicle_of(s, symmetric_spatial_car())
+    # equal inputs and DOF count, other coordinates: a car and a reduced car with 5 seats
+    from ridecomfort.examples import load_example
+
+    car = load_example("car")
+    data = dict(
+        name="reduced", model="spatial", unsprung=False,
+        body={"mass": 1200.0, "roll_inertia": 450.0, "pitch_inertia": 1900.0},
+        axle=[dict(x=1.2, half_track=0.76, spring=3e4, damper=2e3, tire=2e5),
+              dict(x=-1.5, half_track=0.75, spring=2.4e4, damper=1.9e3, tire=2e5)],
+        added_mass=[dict(name=f"s{i}", kind="one_point", mass=80.0, x=0.2, y=0.3, spring=5e4)
+                    for i in range(5)])
+    reduced = Vehicle.from_dict(data)
+    assert reduced.inputs == car.inputs and len(reduced.dof) == len(car.dof) == 8
+    with pytest.raises(InputError, match=r"8 DOF\): coordinate 2 is body.z in the system, "
+                                         r"a2.z in the vehicle$"):
+        vehicle_of(assemble(car), reduced)
 
 
 @pytest.mark.parametrize("name", list(_ROAD_CALLS))
