@@ -380,6 +380,10 @@ class _Variables:
             if self.t in expr.free_symbols:
                 raise LagrangeError(f"{name}: must not depend explicitly on time "
                                     f"{self.t} (parameters are constants)")
+        odd = sorted(str(s) for s in expr.free_symbols if not s.is_commutative)
+        if odd:
+            raise LagrangeError(f"{name}: parameters and variables must be commutative "
+                                f"symbols, got the non-commutative {odd[0]}")
         return expr
 
     def check_names(self, exprs: Iterable[Any]) -> None:
@@ -459,6 +463,10 @@ class _Terms:
             poly = self.expander.poly(expr)
         except NonPolynomial as exc:
             raise _not_polynomial(name, exc.factor, v) from None
+        except OverflowError:
+            raise LagrangeError(f"{name}: a product of an integer or rational with a float "
+                                f"overflows double precision; write the large number as a "
+                                f"sympy Float") from None
         for (mono, params), n in poly.items():
             if mono and n != 0:
                 yield (params, n), mono

@@ -11,7 +11,8 @@ tuples of generator ids (repeated for powers); numbers are Python ``int``,
 coefficients handed back.
 
 The coefficients are rebuilt as sympy expressions in sympy's own canonical
-form (equal to ``sympy.expand`` of the same coefficient).  For products of
+form (equal to ``sympy.expand`` of the same coefficient for exact numbers;
+with floats the sums may be rounded in another order, a last-bit difference).  For products of
 commutative Symbols, the usual case, :func:`build` sorts the arguments by a
 tuple key that reproduces ``Basic.compare`` and assembles ``Mul`` and ``Add``
 from them directly; a probe at first use and the tests check the result
@@ -106,12 +107,20 @@ class Expander:
         return k
 
     def _number(self, x: Any) -> Any:
+        """`x` as int, Fraction or float; None for a number kept as an opaque factor.
+
+        A Float is read as a Python float only if it is one exactly (53-bit
+        precision, in range): ``Float('0.1', 30)`` or ``Float('1e-400')``
+        stay sympy numbers rather than losing digits or becoming 0.
+        """
         if x.is_Integer:
             return int(x)
         if x.is_Rational:
             return Fraction(int(x.p), int(x.q))
         if x.is_Float:
-            return float(x)
+            f = float(x)
+            if x._prec == 53 and self.sympy.Float(f)._mpf_ == x._mpf_:
+                return f
         return None
 
     def poly(self, e: Any) -> dict:

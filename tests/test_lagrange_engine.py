@@ -273,6 +273,13 @@ def test_every_refusal_is_a_value_error():
         assert issubclass(cls, ValueError)
 
 
+def test_non_commutative_parameters_are_refused():
+    # the expander keeps a term's parameters sorted, which would merge K*L with L*K
+    K, L = sp.symbols("K L", commutative=False)
+    with pytest.raises(LagrangeError, match="^Pi: .*commutative.*non-commutative K$"):
+        derive(half * m1 * v1**2, half * (K * L + L * K) * x1**2, 0, [x1], [v1])
+
+
 def test_unknown_time_function_is_refused():
     q1 = dynamicsymbols("q1")
     f = dynamicsymbols("f")
@@ -339,6 +346,68 @@ def test_fast_builder_matches_add_and_mul_on_random_coefficients(data):
     assert sp.srepr(fast) == sp.srepr(slow)
     # and again from a warm cache, as inside one derive
     assert sp.srepr(_build_fast(list(terms.items()), params, cache)) == sp.srepr(slow)
+
+
+_X = sp.symbols("x0:3")
+_V = sp.symbols("v0:3")
+_H = sp.symbols("h0:2")
+_HD = sp.symbols("hd0:2")
+
+
+@st.composite
+def _energy(draw, variables):
+    """Sum of number * parameter * (linear form)**2, the forms with nested scaled sums."""
+    number = st.one_of(st.sampled_from([1, -1, 2, -3, 5, 10**20]).map(sp.Integer),
+                       st.tuples(st.sampled_from([1, -1, 3, 7]), st.sampled_from([2, 3, 4, 6]))
+                       .map(lambda pq: sp.Rational(*pq)))
+    param = st.sampled_from(_POOL)
+
+    def coefficient():
+        c = draw(number)
+        for p in draw(st.lists(param, max_size=2)):
+            c = c * p
+        if draw(st.booleans()):
+            c = c * (draw(param) + draw(number))          # a sum among the parameters
+        return c
+
+    def linear():
+        e = 0
+        for _ in range(draw(st.integers(1, 3))):
+            t = coefficient() * draw(st.sampled_from(variables))
+            if draw(st.booleans()):
+                t = draw(number) * (t + coefficient() * draw(st.sampled_from(variables)))
+            e = e + t
+        return e
+
+    return sum(draw(number) * draw(param) * linear() ** 2
+               for _ in range(draw(st.integers(1, 3))))
+
+
+@settings(max_examples=60, deadline=None)
+@given(_energy(_X + _H), _energy(_V + _HD))
+def test_matrices_are_sympys_own_second_derivatives(Pi, R):
+    """derive equals expand(diff(...)) entry by entry, structurally (srepr), exact numbers."""
+    T = sum(sp.Rational(1, 2) * m * v**2 for m, v in zip(sp.symbols("m0:3"), _V, strict=True))
+    eom = derive(T, Pi, R, _X, _V, h=_H, hdot=_HD)
+
+    def ref(E, a, b, sign=1):
+        return sp.Matrix(len(a), len(b), lambda i, j: sp.expand(sign * sp.diff(E, a[i], b[j])))
+
+    for got, want in ((eom.C, ref(Pi, _X, _X)), (eom.B, ref(R, _V, _V)),
+                      (eom.Kh, ref(Pi, _X, _H, -1)), (eom.Bh, ref(R, _V, _HD, -1)),
+                      (eom.M, ref(T, _V, _V))):
+        for g, w in zip(got, want, strict=True):
+            assert sp.srepr(g) == sp.srepr(w)
+
+
+def test_numbers_that_are_not_doubles_stay_exact():
+    # a 30-digit Float keeps its digits, 1e-400 is not rounded to 0; both as sympy computes them
+    for f in (sp.Float("0.1", 30), sp.Float("1e-400")):
+        eom = derive(half * m1 * v1**2, f * k1 * x1**2, 0, [x1], [v1])
+        assert sp.srepr(eom.C[0, 0]) == sp.srepr(sp.expand(sp.diff(f * k1 * x1**2, x1, 2)))
+    with pytest.raises(LagrangeError, match="^Pi: a product .* overflows double precision"):
+        derive(half * m1 * v1**2, sp.Integer(10)**400 * k1 * (sp.Float(0.5) * x1 + k1 * x1)**2,
+               0, [x1], [v1])
 
 
 def test_energies_with_opaque_parameter_factors():
