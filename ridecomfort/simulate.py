@@ -225,14 +225,15 @@ def _hermite(h: np.ndarray, hd: np.ndarray, dt: float) -> list[np.ndarray]:
 
 
 def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
-                    dt: float, x0: np.ndarray) -> np.ndarray:
+                    dt: float, x0: np.ndarray, equilibrium) -> np.ndarray:
     """The state at every sample by the cubic-hold discretisation (module docstring).
 
     Where the road under every wheel stays at one height over a stretch of
     samples (level road before and after a bump, the plateau after a ramp),
     the input is constant, ``x[k+1] = Phi x[k] + G0 h_c``, and the response
-    relaxes freely towards the equilibrium ``x* = (I - Phi)^-1 G0 h_c``:
-    ``x[a + j] - x* = Phi^j (x[a] - x*)``.  That is filled by doubling,
+    relaxes freely towards the equilibrium ``x* = (I - Phi)^-1 G0 h_c``,
+    which is the static one, ``equilibrium(h_c)`` (``G0 = A^-1 (Phi - I) E``
+    gives ``x* = -A^-1 E h_c``): ``x[a + j] - x* = Phi^j (x[a] - x*)``.  That is filled by doubling,
     ``y[a + m : a + 2m] = Phi^m y[a : a + m]`` with ``Phi^m`` from repeated
     squaring, a few matrix products instead of one per sample (and none at
     rest on a level road).  Elsewhere ``x[k+1] = Phi x[k] + sum_j G_j c_j[k]``
@@ -263,8 +264,7 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
                 xk = Phi @ xk + forcing[:, k]
                 x[:, a + k + 1] = xk
             continue
-        held = G[0] @ h[:, a]
-        eq = np.linalg.solve(np.eye(Phi.shape[0]) - Phi, held) if held.any() else None
+        eq = equilibrium(h[:, a]) if h[:, a].any() else None
         if eq is not None:
             x[:, a] -= eq
         if x[:, a].any():               # else: at the equilibrium, stays there
@@ -354,15 +354,19 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     M, B, C, Kh, Bh, Minv, A, E = _state_form(system)
     nd = M.shape[0]
     h, hd = wheel_inputs(road, vehicle, speed, t)
+
+    def equilibrium(hc: np.ndarray) -> np.ndarray:
+        """The state at rest on a road held at heights hc: q = C^-1 Kh hc, u = -M^-1 Bh hc."""
+        return np.concatenate([np.linalg.solve(C, Kh @ hc), -E[:nd] @ hc])
+
     try:
-        q0 = np.linalg.solve(C, Kh @ h[:, 0])
+        x0 = equilibrium(h[:, 0])
     except np.linalg.LinAlgError:
         raise InputError("simulate: the stiffness matrix C is singular, no static "
                          "equilibrium") from None
-    x0 = np.concatenate([q0, -Minv @ Bh @ h[:, 0]])
 
     if method == "exact":
-        x = _exact_response(A, E, h, hd, dt, x0)
+        x = _exact_response(A, E, h, hd, dt, x0, equilibrium)
     else:
         from scipy.integrate import solve_ivp
 

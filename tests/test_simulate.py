@@ -41,6 +41,16 @@ def test_static_response_to_a_constant_road_height():
     assert_allclose(r.qd[:, -1], 0.0, atol=1e-9)
 
 
+def test_a_road_lifted_from_the_start_keeps_the_vehicle_at_its_static_equilibrium():
+    """h = h0 under every wheel from t = 0: q stays C^-1 Kh h0 exactly, q' and q'' stay ~0."""
+    v = load_example("truck-8-wheel")
+    s = assemble(v)
+    r = simulate(s, Road.on(Ramp(0.04, 1.0, -100.0)), vehicle=v, speed=10.0, duration=3.0)
+    static = np.linalg.solve(s.C, s.Kh @ np.full(len(s.inputs), 0.04))
+    assert np.array_equal(r.q, np.repeat(static[:, None], r.t.size, axis=1))
+    assert np.abs(r.qd).max() < 1e-15 and np.abs(r.qdd).max() < 1e-11   # seen 0, 1e-13
+
+
 def test_front_only_step_tilts_the_body_by_hand():
     """Reduced bounce-pitch: front wheels up h0, rear not: w(x_f) = h0, w(x_r) = 0."""
     sys_, v = reduced_car_system()
@@ -100,10 +110,14 @@ def test_constant_input_stretches_by_doubling_equal_the_sample_by_sample_recursi
     dt = 0.002
     t = time_grid(6.0, dt)
     h, hd = wheel_inputs(Road.on(profile), v, 10.0, t)
-    *_, A, E = _state_form(s)
+    M, B, C, Kh, Bh, Minv, A, E = _state_form(s)
     rng = np.random.default_rng(3)
     x0 = np.zeros(A.shape[0]) if start == "rest" else 0.01 * rng.standard_normal(A.shape[0])
-    x = _exact_response(A, E, h, hd, dt, x0)
+
+    def equilibrium(hc):
+        return np.concatenate([np.linalg.solve(C, Kh @ hc), -Minv @ Bh @ hc])
+
+    x = _exact_response(A, E, h, hd, dt, x0, equilibrium)
     Phi, G = _hold(A, E, dt)
     coeffs = _hermite(h, hd, dt)
     forcing = sum(g @ c for g, c in zip(G, coeffs, strict=True))
