@@ -179,13 +179,17 @@ def _expm(X: np.ndarray) -> np.ndarray:
 
     The algorithm of N. J. Higham, "The scaling and squaring method for the
     matrix exponential revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005,
-    pp. 1179-1193 (Algorithm 2.3, degree 13 only), in numpy alone.  It is
-    here, not ``scipy.linalg.expm``, because numpy and scipy link separate
-    OpenBLAS builds with separate thread pools: alternating between them, as
-    a simulation does (scipy's exponential, numpy's products), made
+    pp. 1179-1193 (Algorithm 2.3, degree 13 only), after balancing
+    (:func:`_balance`: the squarings follow the balanced norm, which keeps a
+    stiff hold matrix accurate), with numpy's products.  It is here, not
+    ``scipy.linalg.expm``, because numpy and scipy link separate OpenBLAS
+    builds with separate thread pools: alternating between them, as a
+    simulation does (scipy's exponential, numpy's products), made
     ``simulate`` 2 to 10 times slower on a 2-core machine (measured in
-    ``benchmarks/``; the test suite checks this function against scipy's).
+    ``benchmarks/``).  The tests check it against exact exponentials, a
+    40-digit one of a stiff hold matrix, and scipy's.
     """
+    X, scale = _balance(X)
     b = _PADE13
     norm = float(np.linalg.norm(X, 1))
     s = max(0, math.ceil(math.log2(norm / _THETA13))) if norm > _THETA13 else 0
@@ -201,7 +205,22 @@ def _expm(X: np.ndarray) -> np.ndarray:
     F = np.linalg.solve(V - U, V + U)
     for _ in range(s):
         F = F @ F
-    return F
+    return F * (scale[:, None] / scale[None, :])
+
+
+def _balance(X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``D^-1 X D`` with D = diag(`scale`), powers of 2, rows and columns of like size.
+
+    The exponential of a balanced matrix needs fewer squarings, and its error
+    follows the smaller norm: ``e^X = D e^(D^-1 X D) D^-1`` (the scaling is
+    exact in binary).  LAPACK's gebal without permutations, through
+    ``scipy.linalg.matrix_balance`` (level-1 operations only: no thread pool
+    is woken, unlike scipy's matrix products).
+    """
+    from scipy.linalg import matrix_balance
+
+    B, (scale, _) = matrix_balance(X, permute=False, separate=True)
+    return B, scale
 
 
 def _hold(A: np.ndarray, E: np.ndarray, dt: float):

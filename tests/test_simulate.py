@@ -150,6 +150,10 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     assert_allclose(_expm(2.0 * J), np.eye(4) + 2 * J + 2 * J @ J + (4 / 3) * J @ J @ J,
                     rtol=1e-15, atol=1e-15)
     assert_allclose(_expm(np.zeros((3, 3))), np.eye(3), rtol=0, atol=2.3e-16)   # 1 ulp
+    for b in (1e2, 1e6, 1e10):          # far from normal: ||X|| >> spectral radius
+        ref = np.array([[math.e, b * math.sinh(1.0)], [0.0, 1 / math.e]])
+        F = _expm(np.array([[1.0, b], [0.0, -1.0]]))
+        assert np.abs(F - ref).max() <= 10 * np.finfo(float).eps * np.abs(ref).max()
     # scipy's on random matrices of 1-norm 1e-4 ... 1e3 and on the vehicles' own hold matrices
     rng = np.random.default_rng(7)
     cases = [scale * rng.standard_normal((n, n)) / n for n in (3, 12, 40)
@@ -159,6 +163,20 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
         for dt in (1e-3, 0.05):
             zero = np.zeros((E.shape[1], A.shape[0] + E.shape[1]))
             cases.append(np.block([[A * dt, E * dt], [zero]]))
+    # a stiff hold matrix (wheel masses / 1e4, dt = 10 ms; 1-norm 1e8) against 40 digits:
+    # balanced first, the error follows the balanced norm (seen 1.1e-13, scipy's 1.1e-12)
+    import mpmath
+
+    half = assemble(load_example("half-car"))
+    Ms = np.asarray(half.M, dtype=float).copy()
+    Ms[3, 3] *= 1e-4
+    Ms[4, 4] *= 1e-4
+    *_, A, E = _state_form(replace(half, M=Ms))
+    X = np.block([[A * 0.01, E * 0.01], [np.zeros((E.shape[1], A.shape[0] + E.shape[1]))]])
+    mpmath.mp.dps = 40
+    ref = np.array(mpmath.expm(mpmath.matrix(X.tolist())).tolist(), dtype=float)
+    assert np.linalg.norm(X, 1) > 1e7
+    assert np.abs(_expm(X) - ref).max() <= 1e-12 * np.abs(ref).max()
     # the exponential's relative condition number is at least ||X||, so two good
     # implementations differ by some eps ||X|| (seen: up to 11 eps max(1, ||X||_1))
     eps = np.finfo(float).eps
