@@ -374,7 +374,11 @@ def _shortcut_ok() -> bool:
         for probe in probes:
             slow = sympy.Add(*[sympy.Mul(_sympy_number(n), *[params[i] for i in key])
                                for key, n in probe.items()])
-            fast = _build_fast(list(probe.items()), params, BuildCache())
+            try:    # private sympy names (Mul._from_args, ordering_of_classes) may move
+                fast = _build_fast(list(probe.items()), params, BuildCache())
+            except (ImportError, AttributeError, TypeError):
+                ok = False
+                break
             ok = ok and fast == slow and fast.args == slow.args and type(fast) is type(slow)
         _SHORTCUT.append(ok)
     return _SHORTCUT[0]

@@ -410,6 +410,19 @@ def test_numbers_that_are_not_doubles_stay_exact():
                0, [x1], [v1])
 
 
+def test_without_the_private_sympy_shortcut_the_results_are_the_same(monkeypatch):
+    """If sympy moves the private names the fast builder needs, derive uses Add/Mul."""
+    import lagrange.polynomial as poly
+
+    fast = derive(*chain(), [x1, x2], [v1, v2])
+    monkeypatch.setattr(poly, "_SHORTCUT", [])
+    monkeypatch.setattr(poly, "_class_key", lambda cls: (_ for _ in ()).throw(ImportError))
+    assert poly._shortcut_ok() is False
+    slow = derive(*chain(), [x1, x2], [v1, v2])
+    for a, b in zip((fast.M, fast.B, fast.C), (slow.M, slow.B, slow.C), strict=True):
+        assert sp.srepr(a) == sp.srepr(b)
+
+
 def test_energies_with_opaque_parameter_factors():
     # 1/l and sqrt(2) are parameters that are not symbols: the slow path builds them
     L = sp.Symbol("L")
