@@ -205,7 +205,7 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
 
     M, B, C = build("M", n, n), build("B", n, n), build("C", n, n)
     Kh, Bh = build("Kh", n, nh), build("Bh", n, nh)
-    _check_mass(M, v.q)
+    _check_mass(M, v.q, terms.evaluator(acc["M"], n))
     return LinearEOM(M, B, C, Kh, Bh, v.q, v.qdot, v.h, v.hdot, v.t)
 
 
@@ -413,8 +413,14 @@ def _as_tuple(name: str, xs: Any) -> tuple:
 
 # -- the test of M ----------------------------------------------------------
 
-def _check_mass(M: Any, q: tuple) -> None:
-    """Refuse an M that is singular or not positive definite (see :func:`derive`)."""
+def _check_mass(M: Any, q: tuple, numeric: Any = None) -> None:
+    """Refuse an M that is singular or not positive definite (see :func:`derive`).
+
+    `numeric`, if given, is ``(symbols, evaluate)`` from
+    :meth:`_Terms.evaluator`: M's parameters and a function that evaluates M
+    at ``{symbol: float}`` from its terms, much faster than ``xreplace``
+    entry by entry.
+    """
     import numpy as np
     import sympy
 
@@ -423,23 +429,30 @@ def _check_mass(M: Any, q: tuple) -> None:
         if M[i, i] == 0:
             raise MassMatrixError(f"M: coordinate {q[i]} has no inertia (T has no term in "
                                   f"its rate squared), so M is singular")
-    params = sorted(M.free_symbols, key=str)
-    nonzero = [(i, j, M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
+    if numeric is not None:
+        params, evaluate = numeric
+    else:
+        params, evaluate = sorted(M.free_symbols, key=str), None
+        nonzero = [(i, j, M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
     rng = np.random.default_rng(_MASS_SEED)
     for _ in range(_MASS_DRAWS if params else 1):
-        vals = {s: sympy.Float(rng.uniform(0.5, 2.0)) for s in params}
-        A = np.zeros((n, n))
-        for i, j, e in nonzero:
-            try:
-                A[i, j] = float(e.xreplace(vals) if params else e)
-            except TypeError:
-                raise MassMatrixError(f"M[{i}, {j}]: must be a real number for positive "
-                                      f"parameters, got {e}") from None
+        draw = {s: rng.uniform(0.5, 2.0) for s in params}
+        if evaluate is not None:
+            A = evaluate(draw)
+        else:
+            vals = {s: sympy.Float(x) for s, x in draw.items()}
+            A = np.zeros((n, n))
+            for i, j, e in nonzero:
+                try:
+                    A[i, j] = float(e.xreplace(vals) if params else e)
+                except TypeError:
+                    raise MassMatrixError(f"M[{i}, {j}]: must be a real number for positive "
+                                          f"parameters, got {e}") from None
         try:
             np.linalg.cholesky(A)
         except np.linalg.LinAlgError:
             k = next((k for k in range(1, n + 1) if np.linalg.det(A[:k, :k]) <= 0), n)
-            at = f" at {({str(s): float(vals[s]) for s in params})}" if params else ""
+            at = f" at {({str(s): float(draw[s]) for s in params})}" if params else ""
             raise MassMatrixError(
                 f"M: must be positive definite, got leading principal minor {k} = "
                 f"{np.linalg.det(A[:k, :k]):.6g}{at}") from None
@@ -481,6 +494,33 @@ class _Terms:
     def sympy_of(self, coeff: tuple) -> Any:
         """One coefficient as a sympy expression."""
         return self.add([coeff])
+
+    def evaluator(self, entries: dict, n: int) -> Any:
+        """``(symbols, f)``: the parameters of these matrix entries, sorted by
+        name, and ``f({symbol: float}) -> ndarray (n, n)``.
+
+        ``f`` sums ``number * prod(values)`` over each entry's terms in
+        floats.  None when a parameter factor is not a plain Symbol (``1/L``,
+        ``sqrt(2)``): those go through sympy in :func:`_check_mass`.
+        """
+        import numpy as np
+
+        params = self.expander.params
+        flat = [(i * n + j, float(num), [params[k] for k in key])
+                for (i, j), cs in entries.items() for key, num in cs if num != 0]
+        symbols = {f for _, _, factors in flat for f in factors}
+        if not all(f.is_Symbol for f in symbols):
+            return None
+
+        def at(values: dict) -> np.ndarray:
+            A = np.zeros(n * n)
+            for pos, num, factors in flat:
+                for f in factors:
+                    num *= values[f]
+                A[pos] += num
+            return A.reshape(n, n)
+
+        return sorted(symbols, key=str), at
 
 
 def _not_polynomial(name: str, factor: Any, v: _Variables) -> NotLinearError:

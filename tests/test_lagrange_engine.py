@@ -240,6 +240,21 @@ def test_mass_matrix_not_positive_definite_for_positive_symbols():
         derive(T, half * k1 * (x1**2 + x2**2), 0, [x1, x2], [v1, v2])
 
 
+def test_mass_check_from_the_terms_equals_the_check_through_sympy():
+    """The fast evaluation of M (floats from the terms) draws and decides as xreplace does."""
+    from lagrange.engine import _check_mass
+
+    # indefinite for some draws only: M = [[m1, 1.2 m2], [1.2 m2, m1 + c1]] with symbols
+    T = half * m1 * v1**2 + sp.Rational(6, 5) * m2 * v1 * v2 + half * (m1 + c1) * v2**2
+    with pytest.raises(MassMatrixError) as fast:
+        derive(T, half * k1 * (x1**2 + x2**2), 0, [x1, x2], [v1, v2])
+    M = sp.Matrix([[m1, sp.Rational(6, 5) * m2], [sp.Rational(6, 5) * m2, m1 + c1]])
+    with pytest.raises(MassMatrixError) as slow:
+        _check_mass(M, (x1, x2))
+    assert str(fast.value) == str(slow.value)
+    assert " at {'c1': " in str(fast.value)
+
+
 def test_coordinate_without_inertia_is_refused():
     with pytest.raises(MassMatrixError, match="x2 has no inertia"):
         derive(half * m1 * v1**2, half * k1 * (x1 - x2) ** 2, 0, [x1, x2], [v1, v2])
