@@ -247,16 +247,29 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
                     dt: float, x0: np.ndarray, equilibrium) -> np.ndarray:
     """The state at every sample by the cubic-hold discretisation (module docstring).
 
-    Where the road under every wheel stays at one height over a stretch of
-    samples (level road before and after a bump, the plateau after a ramp),
-    the input is constant, ``x[k+1] = Phi x[k] + G0 h_c``, and the response
-    relaxes freely towards the equilibrium ``x* = (I - Phi)^-1 G0 h_c``,
-    which is the static one, ``equilibrium(h_c)`` (``G0 = A^-1 (Phi - I) E``
-    gives ``x* = -A^-1 E h_c``): ``x[a + j] - x* = Phi^j (x[a] - x*)``.  That is filled by doubling,
-    ``y[a + m : a + 2m] = Phi^m y[a : a + m]`` with ``Phi^m`` from repeated
-    squaring, a few matrix products instead of one per sample (and none at
-    rest on a level road).  Elsewhere ``x[k+1] = Phi x[k] + sum_j G_j c_j[k]``
-    sample by sample.
+    Where the road under every wheel stays at one height h_c over a stretch
+    of samples (level road before and after a bump, the plateau after a
+    ramp), the input is constant, ``x[k+1] = Phi x[k] + G0 h_c``, and the
+    response relaxes freely towards its fixed point ``x* = (I - Phi)^-1 G0
+    h_c``, which is the static equilibrium ``-A^-1 E h_c`` (as ``G0 = A^-1
+    (Phi - I) E``): ``x[a + j] - x* = Phi^j (x[a] - x*)``.  That is filled by
+    doubling, ``y[a + m : a + 2m] = Phi^m y[a : a + m]`` with ``Phi^m`` from
+    repeated squaring, a few matrix products instead of one per sample (and
+    none at the equilibrium).  Elsewhere ``x[k+1] = Phi x[k] + sum_j G_j
+    c_j[k]`` sample by sample.
+
+    Parameters
+    ----------
+    A, E : ndarray
+        ``x' = A x + E h`` (module docstring).
+    h, hd : ndarray, shape (n_inputs, n_t)
+        Road heights (m) and rates (m/s) at the samples.
+    dt : float, s
+    x0 : ndarray, shape (n_states,)
+    equilibrium : callable
+        ``equilibrium(h_c)``: the state at rest on a road held at h_c, the
+        same function that gives `x0` (so a vehicle that starts at rest on a
+        lifted road stays exactly there).
 
     Returns
     -------
