@@ -305,7 +305,7 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
                 if i == len(powers):
                     powers.append(powers[-1] @ powers[-1])
                 k = min(m, b - a + 1 - m)
-                x[:, a + m:a + m + k] = powers[i] @ x[:, a:a + k]
+                np.matmul(powers[i], x[:, a:a + k], out=x[:, a + m:a + m + k])  # no temporary
                 m, i = m + k, i + 1
         if eq is not None:
             x[:, a:b + 1] += eq[:, None]
