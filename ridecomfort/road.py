@@ -138,6 +138,10 @@ class Profile:
         """Slope at ``start + step * k``, k = 0 ... count - 1."""
         return self.slope(start + step * np.arange(count))
 
+    def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+        """Height and slope at ``start + step * k`` (one pass for profiles that can)."""
+        return self.height_grid(start, step, count), self.slope_grid(start, step, count)
+
     def __add__(self, other: Profile) -> Profile:
         if not isinstance(other, Profile):
             return NotImplemented
@@ -167,6 +171,17 @@ def _cosine_bump(s, height: float, length: float, start: float):
     return h, dh
 
 
+def _cosine_bump_grid(start: float, step: float, count: int, height: float, length: float,
+                      s0: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_cosine_bump` at ``start + step * k``, evaluated only near the bump's support."""
+    h, dh = np.zeros(count), np.zeros(count)
+    lo = max(0, math.floor((s0 - start) / step) - 1)    # one sample of margin each side;
+    hi = min(count, math.ceil((s0 + length - start) / step) + 2)   # the mask decides
+    if lo < hi:
+        h[lo:hi], dh[lo:hi] = _cosine_bump(start + step * np.arange(lo, hi), height, length, s0)
+    return h, dh
+
+
 @dataclass(frozen=True)
 class Bump(Profile):
     """Cosine bump: ``h = H/2 (1 - cos 2 pi (s - s0)/l)`` on [s0, s0 + l], else 0.
@@ -191,6 +206,9 @@ class Bump(Profile):
     def slope(self, s) -> np.ndarray:
         return _cosine_bump(s, self.peak, self.length, self.start)[1]
 
+    def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+        return _cosine_bump_grid(start, step, count, self.peak, self.length, self.start)
+
 
 @dataclass(frozen=True)
 class Pothole(Profile):
@@ -212,6 +230,9 @@ class Pothole(Profile):
 
     def slope(self, s) -> np.ndarray:
         return _cosine_bump(s, -self.depth, self.length, self.start)[1]
+
+    def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+        return _cosine_bump_grid(start, step, count, -self.depth, self.length, self.start)
 
 
 @dataclass(frozen=True)
@@ -436,6 +457,14 @@ class SumProfile(Profile):
 
     def slope_grid(self, start: float, step: float, count: int) -> np.ndarray:
         return sum((p.slope_grid(start, step, count) for p in self.terms), np.zeros(count))
+
+    def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+        h, dh = np.zeros(count), np.zeros(count)
+        for p in self.terms:
+            a, b = p.grid(start, step, count)
+            h += a
+            dh += b
+        return h, dh
 
 
 # -- ISO 8608 -----------------------------------------------------------------
@@ -820,8 +849,8 @@ def wheel_inputs(road: Road, vehicle, speed: float, t) -> tuple[np.ndarray, np.n
     for i, (d, side) in enumerate(zip(offsets, sides, strict=True)):
         prof = road.track(side)
         if uniform:  # equally spaced distances: fast path of harmonic (ISO 8608) roads
-            h[i] = prof.height_grid(v * t[0] - d, v * step, t.size)
-            hd[i] = v * prof.slope_grid(v * t[0] - d, v * step, t.size)
+            h[i], slope = prof.grid(v * t[0] - d, v * step, t.size)
+            hd[i] = v * slope
         else:
             s = v * t - d
             h[i] = prof.height(s)

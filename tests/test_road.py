@@ -410,3 +410,24 @@ def test_equally_spaced_times_take_the_chirp_z_path(tracks):
 def test_wheel_inputs_bad_speed(speed):
     with pytest.raises(InputError, match="speed"):
         wheel_inputs(Road.flat(), Vehicle.from_dict(CAR), speed, np.array([0.0]))
+
+
+def test_grid_is_height_and_slope_at_the_grid_points_bit_for_bit():
+    """Profile.grid (one pass, a bump only near its support) equals height() and slope()."""
+    from ridecomfort.road import Bump, Pothole, Ramp
+
+    rng = np.random.default_rng(4)
+    cases = [(Bump(0.05, 0.5, 0.5), 0.0, 0.01, 200),          # ends exactly on samples
+             (Pothole(0.03, 0.3, 1.0), 0.7, 0.1, 20),
+             (Bump(0.05, 0.5, 100.0), 0.0, 0.01, 50),         # support beyond the grid
+             (Bump(0.05, 0.5, -3.0), 0.0, 0.01, 50),          # support before it
+             (Bump(0.05, 0.5, 1.0) + Ramp(0.1, 2.0, 0.5), -1.0, 0.02, 300)]
+    for _ in range(300):
+        kind = Bump if rng.random() < 0.5 else Pothole
+        cases.append((kind(rng.uniform(0.01, 0.1), rng.uniform(0.05, 2.0), rng.uniform(-5, 50)),
+                      rng.uniform(-10, 10), rng.choice([1e-3, 0.02, 0.37, 3.0]),
+                      int(rng.integers(1, 3000))))
+    for prof, start, step, count in cases:
+        s = start + step * np.arange(count)
+        h, dh = prof.grid(start, step, count)
+        assert np.array_equal(h, prof.height(s)) and np.array_equal(dh, prof.slope(s))
