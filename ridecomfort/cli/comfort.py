@@ -11,7 +11,9 @@ from .common import (
     formatter,
     load_vehicle,
     print_json,
+    pyplot,
     require_matplotlib,
+    save_figure,
 )
 
 _EPILOG = """\
@@ -367,31 +369,8 @@ def format_sweep(out: dict) -> str:
 
 # --------------------------------------------------------------------------- plots
 
-def _save(fig, path: str) -> None:
-    import matplotlib.pyplot as plt
-
-    from ..exceptions import InputError
-
-    fig.tight_layout()
-    try:
-        fig.savefig(path, dpi=120)
-    except OSError as exc:
-        raise InputError(f"--plot: cannot write {path!r}: {exc.strerror or exc}") from None
-    finally:
-        plt.close(fig)
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def _plot_report(path: str, report) -> None:
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.0, 4.5))
     a_w = {a.channel: a.a_w for p in report.points for a in p.axes}
     title = f"{report.vehicle or 'vehicle'} at {report.speed:g} m/s on {report.road}"
@@ -409,13 +388,13 @@ def _plot_report(path: str, report) -> None:
     ax.set_title(title, fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
-    _save(fig, path)
+    save_figure(fig, path)
 
 
 def _plot_sweep(path: str, out: dict) -> None:
     from ..comfort.metrics import COMFORT_BANDS
 
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.0, 4.5))
     v = out["speeds_m_s"]
     top = 0.0
@@ -434,4 +413,4 @@ def _plot_sweep(path: str, out: dict) -> None:
                  fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    _save(fig, path)
+    save_figure(fig, path)

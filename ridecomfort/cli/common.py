@@ -48,6 +48,29 @@ def require_matplotlib() -> None:
                          "(pip install 'ridecomfort[plot]')") from None
 
 
+def pyplot() -> Any:
+    """matplotlib.pyplot on the file-only Agg backend (``--plot`` writes files, shows nothing)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save_figure(fig: Any, path: str) -> None:
+    """Lay out, write and close a ``--plot`` figure; an unwritable path is an exit-2 error."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    try:
+        fig.savefig(path, dpi=120)
+    except OSError as exc:
+        raise InputError(f"--plot: cannot write {path!r}: {exc.strerror or exc}") from None
+    finally:
+        plt.close(fig)
+
+
 def print_json(obj: Any) -> None:
     json.dump(obj, sys.stdout, indent=2, allow_nan=False)
     sys.stdout.write("\n")

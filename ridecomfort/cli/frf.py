@@ -11,7 +11,9 @@ from .common import (
     formatter,
     load_vehicle,
     print_json,
+    pyplot,
     require_matplotlib,
+    save_figure,
 )
 
 _EPILOG = """\
@@ -191,11 +193,7 @@ def format_text(out: dict) -> str:
 
 
 def _plot(path: str, freqs, chans, *, title: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, (ax_m, ax_p) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 6.0))
     for c in chans:
         ax_m.loglog(freqs, c["magnitude"], label=f"{c['name']} [{c['unit']}]")
@@ -208,12 +206,4 @@ def _plot(path: str, freqs, chans, *, title: str) -> None:
     ax_p.set_xlabel("frequency [Hz]")
     ax_p.set_ylim(-180, 180)
     ax_p.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    try:
-        fig.savefig(path, dpi=120)
-    except OSError as exc:
-        from ..exceptions import InputError
-
-        raise InputError(f"--plot: cannot write {path!r}: {exc.strerror or exc}") from None
-    finally:
-        plt.close(fig)
+    save_figure(fig, path)

@@ -6,7 +6,14 @@ import argparse
 import math
 import sys
 
-from .common import add_vehicle_arguments, formatter, load_vehicle, require_matplotlib
+from .common import (
+    add_vehicle_arguments,
+    formatter,
+    load_vehicle,
+    pyplot,
+    require_matplotlib,
+    save_figure,
+)
 
 _EPILOG = """\
 The vehicle starts at rest in static equilibrium and drives at constant speed
@@ -174,13 +181,7 @@ def format_summary(resp, names, *, title: str = "", dt: float | None = None) -> 
 
 def plot(path: str, resp, names, *, title: str) -> None:
     """A figure of the channels, one panel per unit."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..exceptions import InputError
-
+    plt = pyplot()
     groups: dict[str, list[str]] = {}
     for name in names:
         groups.setdefault(_series(resp, name)[1], []).append(name)
@@ -194,10 +195,4 @@ def plot(path: str, resp, names, *, title: str) -> None:
         ax.legend(fontsize="small", ncol=2 if len(members) > 4 else 1, loc="upper right")
     axes[0, 0].set_title(title, fontsize="medium")
     axes[-1, 0].set_xlabel("t [s]")
-    fig.tight_layout()
-    try:
-        fig.savefig(path, dpi=120)
-    except OSError as exc:
-        raise InputError(f"--plot: cannot write {path!r}: {exc.strerror or exc}") from None
-    finally:
-        plt.close(fig)
+    save_figure(fig, path)
