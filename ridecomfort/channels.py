@@ -41,7 +41,6 @@ the wheel's column of Kh and Bh (its wheel row, reduced model its
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -49,6 +48,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .exceptions import InputError
+from .validate import finite
 
 __all__ = [
     "ChannelMatrices",
@@ -214,14 +214,7 @@ def _point(name: str) -> tuple[float, float, str]:
             raise InputError(f"channel {name!r}: expected body@x=X[,y=Y] (m from the body CG), "
                              f"got {item.strip()!r}")
         seen.add(key)
-        try:
-            v = float(val)
-        except ValueError:
-            raise InputError(f"channel {name!r}: {key} must be a number, got {val.strip()!r}") \
-                from None
-        if not math.isfinite(v):
-            raise InputError(f"channel {name!r}: {key} must be a finite number, got {val!r}")
-        vals[key] = v
+        vals[key] = finite(f"channel {name!r}: {key}", val.strip())
     if vals["x"] is None:
         raise InputError(f"channel {name!r}: x is required, e.g. body@x=1.2,y=0.4:acc")
     return vals["x"], vals["y"], q

@@ -68,7 +68,7 @@ from typing import Any
 import numpy as np
 
 from .exceptions import InputError
-from .validate import positive
+from .validate import finite, positive
 
 __all__ = [
     "Profile",
@@ -908,12 +908,7 @@ def road_help() -> str:
 def _value(shape: str, name: str, kind: str, text: str) -> Any:
     where = f"--road {shape}: {name}"
     if kind in ("pos", "num", "nonneg"):
-        try:
-            v = float(text)
-        except ValueError:
-            raise InputError(f"{where}: must be a number, got {text!r}") from None
-        if not math.isfinite(v):
-            raise InputError(f"{where}: must be a finite number, got {text!r}")
+        v = finite(f"{where}:", text)
         if kind == "pos" and not v > 0:
             raise InputError(f"{where}: must be > 0, got {text!r}")
         if kind == "nonneg" and not v >= 0:

@@ -105,18 +105,12 @@ def register(subparsers) -> None:
 def parse_speeds(text: str) -> list[float]:
     """``V``, ``START:STOP:STEP`` (STOP included when on the grid) or ``V1,V2,...``, m/s."""
     from ..exceptions import InputError
+    from ..validate import finite
 
     raw = str(text).strip()
 
     def number(part: str, what: str) -> float:
-        try:
-            v = float(part)
-        except ValueError:
-            raise InputError(f"--speed: {what} must be a number (m/s), got {part.strip()!r}") \
-                from None
-        if not math.isfinite(v):
-            raise InputError(f"--speed: {what} must be a finite number, got {part.strip()!r}")
-        return v
+        return finite(f"--speed: {what}", part.strip(), unit="m/s")
 
     if ":" in raw:
         parts = raw.split(":")

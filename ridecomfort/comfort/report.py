@@ -98,7 +98,7 @@ import numpy as np
 
 from ..exceptions import InputError
 from ..fit import vehicle_of
-from ..validate import positive
+from ..validate import finite, positive
 from .metrics import (
     COMFORT_FACTORS,
     VibrationEvaluation,
@@ -195,13 +195,7 @@ def _body_point(text: str, vehicle, where: str) -> tuple[float, float]:
         if not eq or key not in ("x", "y") or key in vals:
             raise InputError(f"{where}: expected body:x=X[,y=Y] (m from the body CG), got "
                              f"{text!r}")
-        try:
-            v = float(val)
-        except ValueError:
-            raise InputError(f"{where}: {key} must be a number, got {val.strip()!r}") from None
-        if not math.isfinite(v):
-            raise InputError(f"{where}: {key} must be a finite number, got {val.strip()!r}")
-        vals[key] = v
+        vals[key] = finite(f"{where}: {key}", val.strip())
     if "x" not in vals:
         raise InputError(f"{where}: x is required in {text!r}, e.g. body:x=1.2,y=0.4")
     if not vehicle.spatial and vals.get("y", 0.0) != 0.0:
