@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
+from test_statespace import quarter_car
 
 from ridecomfort.assembly import assemble
 from ridecomfort.exceptions import InputError
@@ -18,18 +19,9 @@ from ridecomfort.frequency import (
     wheelbase_filter,
 )
 from ridecomfort.statespace import state_form, to_statespace
-from ridecomfort.system import LinearSystem
 from ridecomfort.vehicle import Vehicle
 
 EXAMPLES = ("paper-4-wheel", "car", "bus", "truck-8-wheel", "half-car")
-
-
-def quarter_car(ms=400.0, mu=40.0, cw=2.0e4, cg=2.0e5, kw=1.5e3, kg=50.0):
-    M = np.diag([ms, mu])
-    C = np.array([[cw, -cw], [-cw, cw + cg]])
-    B = np.array([[kw, -kw], [-kw, kw + kg]])
-    return LinearSystem(M=M, B=B, C=C, Kh=np.array([[0.0], [cg]]), Bh=np.array([[0.0], [kg]]),
-                        dof=("body.z", "w1.z"), inputs=("h1",), n=0, p=1, m=1)
 
 
 def plane_car(*, a1=1.3, a2=1.3, c=3.0e4, k=2.0e3, unsprung=False):
