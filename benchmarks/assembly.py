@@ -1,7 +1,7 @@
 """Measurement 2: numeric assembly per vehicle, and batch throughput.
 
 Per vehicle (the 8-wheel truck example and the size sweep): the numeric
-formal assembly :func:`ridecomfort.assembly.assemble` against a ``lambdify``
+formal assembly :func:`ridecomfort.derive.assembly.assemble` against a ``lambdify``
 of the symbolic matrices evaluated at the vehicle's numbers.  ``assemble``
 lays out each element's members once per :class:`~ridecomfort.Vehicle`
 object and keeps that layout, so it is timed twice: again for the same
@@ -12,7 +12,7 @@ variant of a parameter study costs one by one).  The ``lambdify`` set-up
 
 Batch: M, C and the undamped natural frequencies of many parameter sets of
 one topology (every parameter drawn within +-20 % of the truck's) with
-:meth:`ridecomfort.batch.Topology.frequencies` (vectorised block rules,
+:meth:`ridecomfort.derive.batch.Topology.frequencies` (vectorised block rules,
 :func:`numpy.linalg.eigvalsh` over the batch, threads), against a Python loop
 of the ``lambdify`` matrices and :func:`scipy.linalg.eigh`; frequencies
 checked equal.
@@ -47,7 +47,7 @@ def _lambdified(v) -> tuple[Any, list[float]]:
     """A lambdify of the symbolic M, B, C, Kh, Bh and the vehicle's numbers."""
     import sympy
 
-    from ridecomfort.assembly import assemble
+    from ridecomfort.derive.assembly import assemble
 
     s = assemble(v, symbolic=True)
     syms = sorted(s.values, key=str)
@@ -66,7 +66,7 @@ def _same_numeric(a, b) -> bool:
 
 def _new_vehicle_time(v, count: int, repeats: int) -> float:
     """Median time of assemble() on a new Vehicle object (its layout not yet built), s."""
-    from ridecomfort.assembly import assemble
+    from ridecomfort.derive.assembly import assemble
 
     samples = []
     for _ in range(repeats):
@@ -100,8 +100,8 @@ def _loop_frequencies(f, vals: dict[str, np.ndarray], count: int,
 
 
 def run(*, quick: bool = False, progress=None) -> Section:
-    from ridecomfort.assembly import assemble
-    from ridecomfort.batch import topology
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.derive.batch import topology
     from ridecomfort.examples import load_example
 
     say = progress or (lambda msg: None)

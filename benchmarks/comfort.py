@@ -5,12 +5,12 @@ on the body (x = 2.0 m, y = 0.5 m from the CG) on a class C road, isotropic
 tracks, at 20 m/s, over the road's band (0.011-2.83 cycles/m).
 
 - Frequency domain: the response PSD from
-  :func:`ridecomfort.frequency.road_psd_response` (wheelbase filter, left/right
+  :func:`ridecomfort.dynamics.frequency.road_psd_response` (wheelbase filter, left/right
   coherence) on a log grid, ``a_w = sqrt(int |Wk(f)|^2 S(f) df)``
   (ISO 2631-1:1997, 6.4.2 with the weighting of Annex A).  The grid is the
   smallest of 50, 100, 200, ... points whose result is within a tenth of
   the target accuracy of a 100 000-point grid.
-- Time domain: :func:`ridecomfort.simulate.simulate` (exact method, 1 kHz)
+- Time domain: :func:`ridecomfort.dynamics.simulate.simulate` (exact method, 1 kHz)
   over a generated road (:func:`ridecomfort.road.iso8608`, seeded, enough
   lines that the road does not repeat within the record), the first 3 s
   dropped (start from rest), weighted by
@@ -55,7 +55,7 @@ def _frequency_aw(s, v, points: int, spectrum) -> float:
     from scipy.integrate import trapezoid
 
     from ridecomfort.comfort import weighting
-    from ridecomfort.frequency import frequency_grid, road_psd_response
+    from ridecomfort.dynamics.frequency import frequency_grid, road_psd_response
 
     f = frequency_grid(N_MIN * SPEED, N_MAX * SPEED, points)
     r = road_psd_response(s, f, speed=SPEED, spectrum=spectrum, vehicle=v, outputs=[CHANNEL])
@@ -70,8 +70,8 @@ def _lines(duration: float) -> int:
 def _time_aw2(s, v, duration: float, seed: int) -> float:
     """Mean square of the Wk-weighted acceleration over `duration` after the settling time."""
     from ridecomfort.comfort import apply_weighting
+    from ridecomfort.dynamics.simulate import simulate
     from ridecomfort.road import iso8608
-    from ridecomfort.simulate import simulate
 
     road = iso8608("C", seed=seed, n_min=N_MIN, n_max=N_MAX, lines=_lines(duration))
     r = simulate(s, road, vehicle=v, speed=SPEED, duration=duration + SETTLE, dt=1e-3,
@@ -82,7 +82,7 @@ def _time_aw2(s, v, duration: float, seed: int) -> float:
 
 
 def run(*, quick: bool = False, progress=None) -> Section:
-    from ridecomfort.assembly import assemble
+    from ridecomfort.derive.assembly import assemble
 
     say = progress or (lambda msg: None)
     sec = Section(NAME, TITLE)

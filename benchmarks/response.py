@@ -7,7 +7,7 @@ evaluate) and one cosine bump (50 mm, 0.5 m: an input that costs nothing to
 evaluate, on a flat road that an adaptive step can pass over, so step limits
 of 1, 5 and 25 ms are tried there, ``simulate`` itself uses dt).
 
-- ``exact``: :func:`ridecomfort.simulate.simulate` with ``method="exact"``
+- ``exact``: :func:`ridecomfort.dynamics.simulate.simulate` with ``method="exact"``
   (matrix exponential with a cubic Hermite hold of the road), dt = 1 ms.
 - RK45 and DOP853: :func:`scipy.integrate.solve_ivp` on the same state
   equations ``x' = A x + E h(t)`` (``x = [q; q' - M^-1 Bh h]``, as
@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from ridecomfort.simulate import _height_function  # the road as simulate's RK sees it
+from ridecomfort.dynamics.simulate import _height_function  # the road as simulate's RK sees it
 
 from .common import Section, Table, Target, fmt_ratio, fmt_time, loglog_slope, median_time
 from .vehicles import NUMERIC_SIZES, vehicle
@@ -104,8 +104,8 @@ def _roads(quick: bool) -> list[tuple[str, str, Any, tuple]]:
 
 def _case(sec: Section, key: str, road, max_steps: tuple, *, quick: bool,
           say) -> list[dict]:
-    from ridecomfort.assembly import assemble
-    from ridecomfort.simulate import simulate
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.dynamics.simulate import simulate
 
     duration = 1.0 if quick else 10.0
     sizes = [NUMERIC_SIZES[0]] if quick else list(NUMERIC_SIZES)

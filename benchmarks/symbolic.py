@@ -1,18 +1,18 @@
 """Measurement 1: the symbolic derivation against sympy.physics.mechanics.
 
-On the same vehicles (5 to 35 DOF, every parameter a symbol of SPEC.md
+On the same vehicles (5 to 35 DOF, every parameter a symbol of CONTRACT.md
 section 6) and, for the engine, on the same energies T, Pi, R, with sympy's
 cache cleared before every run:
 
 - our energy engine, :func:`lagrange.derive` (the energies written
   beforehand, as for the references), and
-  :func:`ridecomfort.energy.derive_system` (writing the energies included);
-- our symbolic formal block assembly, :func:`ridecomfort.assembly.assemble`;
-- the whole symbolic cross-check, :func:`ridecomfort.crosscheck.crosscheck`;
+  :func:`ridecomfort.derive.energy.derive_system` (writing the energies included);
+- our symbolic formal block assembly, :func:`ridecomfort.derive.assembly.assemble`;
+- the whole symbolic cross-check, :func:`ridecomfort.derive.crosscheck.crosscheck`;
 - ``LagrangesMethod`` on ``L = T - Pi`` with the coordinates and road heights
   as dynamicsymbols; the dampers enter as ``dR/dq'``;
 - ``KanesMethod`` on the same physics written as bodies, particles and point
-  forces (SPEC.md section 5), rotations of the small-motion model as angular
+  forces (CONTRACT.md section 5), rotations of the small-motion model as angular
   velocities ``roll' N.x + pitch' N.y``.
 
 Each reference is timed at two points of one run: "form" (the equations
@@ -83,7 +83,7 @@ class _Plain:
 
 def _lagranges_prepare(v) -> dict:
     """L = T - Pi and R of our energies, in dynamicsymbols (untimed: writing the energies)."""
-    from ridecomfort.energy import energies
+    from ridecomfort.derive.energy import energies
 
     E = energies(v, symbolic=True)
     d = _Plain(len(E.q), len(E.h))
@@ -112,7 +112,7 @@ def _lagranges_run(prep: dict) -> tuple[float, float, list]:
 
 
 def _kane_prepare(v) -> dict:
-    """Bodies, particles and point forces of SPEC.md section 5 (untimed: the model)."""
+    """Bodies, particles and point forces of CONTRACT.md section 5 (untimed: the model)."""
     from sympy.physics.mechanics import (
         Particle,
         Point,
@@ -122,7 +122,7 @@ def _kane_prepare(v) -> dict:
         inertia,
     )
 
-    from ridecomfort.parameters import parameters
+    from ridecomfort.derive.parameters import parameters
 
     par = parameters(v, symbolic=True)
     d = _Plain(len(v.dof), len(v.inputs))
@@ -253,9 +253,10 @@ def _fresh_process_crosscheck(size: Size) -> float | None:
     root = Path(__file__).resolve().parent.parent
     code = ("import time\n"
             "import sympy\n"
-            "import lagrange, ridecomfort.assembly, ridecomfort.energy, ridecomfort.parameters\n"
+            "import lagrange, ridecomfort.derive.assembly, ridecomfort.derive.energy\n"
+            "import ridecomfort.derive.parameters\n"
             "from benchmarks.vehicles import Size, vehicle\n"
-            "from ridecomfort.crosscheck import crosscheck\n"
+            "from ridecomfort.derive.crosscheck import crosscheck\n"
             f"v = vehicle(Size({size.axles}, {size.added_dof}, unsprung={size.unsprung}))\n"
             "t0 = time.perf_counter()\n"
             "r = crosscheck(v, symbolic=True)\n"
@@ -273,9 +274,9 @@ def _fresh_process_crosscheck(size: Size) -> float | None:
 def run(*, quick: bool = False, progress=None) -> Section:
     """Measure; `quick` uses three small sizes, fewer repeats and no Kane/Lagrange past 11 DOF."""
     from lagrange import derive
-    from ridecomfort.assembly import assemble
-    from ridecomfort.crosscheck import crosscheck
-    from ridecomfort.energy import derive_system, energies
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.derive.crosscheck import crosscheck
+    from ridecomfort.derive.energy import derive_system, energies
 
     say = progress or (lambda msg: None)
     sizes = [SYMBOLIC_SIZES[0], SYMBOLIC_SIZES[2], SYMBOLIC_SIZES[4]] if quick \

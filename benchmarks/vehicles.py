@@ -5,7 +5,7 @@ carry unsprung masses, and the number of added-mass DOF (0-24).  The added
 DOF are made of multi-point masses on four mounts (3 DOF each, the paper's
 Fig. 2 right) and one-point masses (1 DOF each, Fig. 2 left), about half of
 the DOF of each kind.  Values are drawn from a fixed seed within the ranges
-of :mod:`ridecomfort.family`, so every run measures the same vehicles.
+of :mod:`ridecomfort.derive.family`, so every run measures the same vehicles.
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def _log(rng: np.random.Generator, lo: float, hi: float) -> float:
 
 
 def vehicle_dict(size: Size, *, seed: int = 7) -> dict[str, Any]:
-    """A valid spatial description (SPEC.md section 3) of the given size.
+    """A valid spatial description (CONTRACT.md section 3) of the given size.
 
     Parameters
     ----------

@@ -4,7 +4,7 @@ For a kinetic energy T, potential energy Pi and Rayleigh dissipation function
 R that are quadratic forms in the coordinates q, their rates q', and given
 input coordinates h, h' (e.g. road heights), Lagrange's equation
 
-    d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0                  (paper, SPEC.md 5)
+    d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0                  (paper, CONTRACT.md 5)
 
 gives the linear equations ``M q'' + B q' + C q = Kh h + Bh h'`` with
 
@@ -135,7 +135,7 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
            h: Sequence[Any] = (), hdot: Sequence[Any] | None = None) -> LinearEOM:
     """Linear equations of motion from the energies, by Lagrange's equation.
 
-    Applies ``d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0`` (SPEC.md section 5,
+    Applies ``d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0`` (CONTRACT.md section 5,
     the paper's Lagrange equation) and returns the coefficients of
     ``M q'' + B q' + C q = Kh h + Bh h'``.  The energies are expanded once and
     the matrices read off the coefficients of their quadratic forms.

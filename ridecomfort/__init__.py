@@ -10,16 +10,13 @@ and ISO 2631-1 comfort figures (:mod:`ridecomfort.comfort`).
 """
 
 from . import comfort
-from .assembly import assemble
-from .batch import Topology, batch_assemble, batch_frequencies, topology
-from .channels import channel_matrices
-from .crosscheck import CrosscheckReport, Mismatch, check_against, compare, crosscheck
-from .energy import derive_system, energies, equations
-from .examples import example_names, load_example
-from .exceptions import FormulaError, InputError, RideComfortError, VehicleSpecError
-from .explain import explain
-from .formula import parse_formula
-from .frequency import (
+from .derive.assembly import assemble
+from .derive.batch import Topology, batch_assemble, batch_frequencies, topology
+from .derive.crosscheck import CrosscheckReport, Mismatch, check_against, compare, crosscheck
+from .derive.energy import derive_system, energies, equations
+from .derive.parameters import parameters
+from .dynamics.channels import channel_matrices
+from .dynamics.frequency import (
     FrequencyResponse,
     ResponsePSD,
     frequency_response,
@@ -27,18 +24,35 @@ from .frequency import (
     road_frequency_response,
     road_psd_response,
 )
-from .induction import walk
-from .matrixfile import MatrixFile, read_matrices
-from .modes import ModalResult, modes
-from .paper import check_paper
-from .parameters import parameters
-from .road import Road, iso8608, parse_road, wheel_inputs
-from .simulate import Response, simulate
-from .statespace import StateForm, state_form, to_statespace
-from .system import LinearSystem
-from .vehicle import AddedMass, Axle, Body, Mount, Vehicle, load, loads
+from .dynamics.modes import ModalResult, modes
+from .dynamics.simulate import Response, simulate
+from .dynamics.statespace import StateForm, state_form, to_statespace
+from .examples import example_names, load_example
+from .exceptions import FormulaError, InputError, RideComfortError, VehicleSpecError
+from .io.formula import parse_formula
+from .io.matrixfile import MatrixFile, read_matrices
+from .model.system import LinearSystem
+from .model.vehicle import AddedMass, Axle, Body, Mount, Vehicle, load, loads
+from .road import Road, iso8608, wheel_inputs
+from .teaching.explain import explain
+from .teaching.induction import walk
+from .teaching.paper import check_paper
 
 __version__ = "0.1.0"
+
+
+def __getattr__(name: str):
+    """Names that moved: still reachable for one minor version, with a DeprecationWarning."""
+    if name == "parse_road":
+        import warnings
+
+        from .cli.roadspec import parse_road
+
+        warnings.warn("ridecomfort.parse_road moved to the command line "
+                      "(ridecomfort.cli.roadspec.parse_road); build a Road from "
+                      "ridecomfort.road's profiles instead", DeprecationWarning, stacklevel=2)
+        return parse_road
+    raise AttributeError(f"module 'ridecomfort' has no attribute {name!r}")
 
 __all__ = [
     "AddedMass",
@@ -85,7 +99,6 @@ __all__ = [
     "modes",
     "parameters",
     "parse_formula",
-    "parse_road",
     "read_matrices",
     "simulate",
     "road_frequency_response",

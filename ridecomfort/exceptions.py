@@ -21,7 +21,7 @@ class RideComfortError(Exception):
 
 
 class VehicleSpecError(RideComfortError, ValueError):
-    """A vehicle description breaks a rule of SPEC.md section 3.
+    """A vehicle description breaks a rule of CONTRACT.md section 3.
 
     Parameters
     ----------

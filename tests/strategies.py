@@ -77,7 +77,7 @@ def added_mass_dicts(draw, *, spatial: bool, kind: str | None = None) -> dict:
 def vehicle_dicts(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | None = None,
                   unsprung: bool | None = None, max_added: int = 2,
                   kind: str | None = None) -> dict:
-    """A valid description as a plain mapping (SPEC.md section 3)."""
+    """A valid description as a plain mapping (CONTRACT.md section 3)."""
     model = model or draw(st.sampled_from(["spatial", "plane"]))
     spatial = model == "spatial"
     unsprung = draw(st.booleans()) if unsprung is None else unsprung

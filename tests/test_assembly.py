@@ -13,8 +13,8 @@ from numpy.testing import assert_allclose
 from strategies import vehicles
 
 from ridecomfort import Vehicle
-from ridecomfort.assembly import _layout, _topology, assemble
-from ridecomfort.energy import derive_system
+from ridecomfort.derive.assembly import _layout, _topology, assemble
+from ridecomfort.derive.energy import derive_system
 from ridecomfort.examples import example_names, load_example
 
 S = sp.Symbol

@@ -10,12 +10,12 @@ from numpy.testing import assert_allclose
 from strategies import vehicles
 
 from ridecomfort import Vehicle
-from ridecomfort.assembly import assemble
-from ridecomfort.batch import batch_assemble, batch_frequencies, topology
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.derive.batch import batch_assemble, batch_frequencies, topology
+from ridecomfort.derive.family import random_vehicle_dict
+from ridecomfort.derive.parameters import parameters
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.family import random_vehicle_dict
-from ridecomfort.parameters import parameters
 
 MATRICES = ("M", "B", "C", "Kh", "Bh")
 
@@ -52,7 +52,7 @@ def variants(d: dict, count: int, seed: int) -> list[Vehicle]:
 
 
 def stacked_values(vs: list[Vehicle]) -> dict[str, np.ndarray]:
-    """The SPEC section 6 values of each vehicle, one array per symbol name."""
+    """The CONTRACT.md section 6 values of each vehicle, one array per symbol name."""
     rows = [{str(s): v for s, v in parameters(x, symbolic=True).values.items()} for x in vs]
     return {k: np.array([r[k] for r in rows]) for k in rows[0]}
 

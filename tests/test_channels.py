@@ -1,6 +1,6 @@
-"""Output channels as linear maps of q, q', q'', h, h' (ridecomfort.channels).
+"""Output channels as linear maps of q, q', q'', h, h' (ridecomfort.dynamics.channels).
 
-The reference systems are written out by hand from the energies of SPEC.md
+The reference systems are written out by hand from the energies of CONTRACT.md
 section 5, independently of the assembly: the plane half car of the
 ``half-car`` example (seat, body bounce and pitch, two wheels) and a reduced
 spatial two-axle car.
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from ridecomfort.channels import (
+from ridecomfort.dynamics.channels import (
     channel_matrices,
     derived_channels,
     dof_channels,
@@ -18,8 +18,8 @@ from ridecomfort.channels import (
 )
 from ridecomfort.examples import load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.system import LinearSystem
-from ridecomfort.vehicle import Vehicle
+from ridecomfort.model.system import LinearSystem
+from ridecomfort.model.vehicle import Vehicle
 
 
 def half_car_system(vehicle=None):
@@ -76,7 +76,7 @@ REDUCED_CAR = {
 def reduced_car_system():
     """Reduced spatial car, q = (z, roll, pitch), by hand from Pi = sum 1/2 c_S (w - h)².
 
-    w at wheel (x, y) is g . q with g = (1, -y, x) (SPEC-2), so
+    w at wheel (x, y) is g . q with g = (1, -y, x) (C-2), so
     C = sum c_S g g^T, Kh[:, k] = c_S g, and B, Bh likewise with k_w.
     """
     v = Vehicle.from_dict(REDUCED_CAR)

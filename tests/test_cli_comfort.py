@@ -8,11 +8,11 @@ import sys
 import numpy as np
 import pytest
 
-from ridecomfort.assembly import assemble
 from ridecomfort.cli import comfort as comfort_cli
+from ridecomfort.cli.roadspec import parse_road
 from ridecomfort.comfort.report import comfort_points, frequency_comfort
+from ridecomfort.derive.assembly import assemble
 from ridecomfort.examples import load_example
-from ridecomfort.road import parse_road
 
 AXIS_KEYS = {"axis", "channel", "unit", "weighting", "factor", "a_w", "vdv", "mtvv", "peak",
              "crest_factor", "bandwidth_hz", "a_w_rel_std", "vdv_rel_std", "additional_methods"}

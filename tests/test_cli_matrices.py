@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from ridecomfort.assembly import assemble
 from ridecomfort.cli import main
+from ridecomfort.derive.assembly import assemble
 from ridecomfort.examples import example_names, example_text, load_example
 
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from ridecomfort.assembly import assemble
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.frequency import road_frequency_response
+from ridecomfort.dynamics.modes import modes
 from ridecomfort.examples import example_text, load_example
-from ridecomfort.frequency import road_frequency_response
-from ridecomfort.modes import modes
 
 EXAMPLES = ("paper-4-wheel", "car", "bus", "truck-8-wheel", "half-car")
 
@@ -97,7 +97,7 @@ def test_frf_rms_to_an_iso_road(run):
     data = json.loads(out)
     assert data["road"] == {"iso8608_class": "C", "tracks": "isotropic",
                             "rms_band_hz": [0.5, 30.0]}
-    from ridecomfort.frequency import frequency_grid, iso8608_response
+    from ridecomfort.dynamics.frequency import frequency_grid, iso8608_response
 
     v = load_example("half-car")
     f = frequency_grid(0.5, 30.0, 8001, spacing="linear")

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from ridecomfort.assembly import assemble
+from ridecomfort.cli.roadspec import parse_road
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.simulate import simulate
 from ridecomfort.examples import load_example
-from ridecomfort.road import parse_road
-from ridecomfort.simulate import simulate
 
 BUMP = "bump:height=0.05,length=0.5,start=1"
 

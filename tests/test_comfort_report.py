@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from ridecomfort.assembly import assemble
+from ridecomfort.cli.roadspec import parse_road
 from ridecomfort.comfort import COMFORT_BANDS, weighting
 from ridecomfort.comfort.report import (
     ComfortReport,
@@ -42,10 +42,11 @@ from ridecomfort.comfort.report import (
     speed_sweep,
     time_comfort,
 )
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.frequency import road_frequency_response
 from ridecomfort.examples import load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.frequency import road_frequency_response
-from ridecomfort.road import iso8608, parse_road
+from ridecomfort.road import iso8608
 
 SPEED = 20.0
 
@@ -150,7 +151,7 @@ def test_frequency_grid_is_converged_and_the_band_is_the_road_band(random_pair):
     # below the 0.6 Hz width of the narrowest resonance (error ~(h/0.6)^4, 3e-11)
     from scipy.integrate import simpson
 
-    from ridecomfort.frequency import road_psd_response
+    from ridecomfort.dynamics.frequency import road_psd_response
 
     vehicle = load_example("car")
     f = np.linspace(*g.band_hz, 40_001)

@@ -13,13 +13,13 @@ from hypothesis import given, settings
 from strategies import vehicles
 
 from ridecomfort import Vehicle, examples, loads
-from ridecomfort.assembly import assemble
 from ridecomfort.cli import main
-from ridecomfort.crosscheck import check_against, compare, crosscheck
-from ridecomfort.energy import derive_system
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.derive.crosscheck import check_against, compare, crosscheck
+from ridecomfort.derive.energy import derive_system
+from ridecomfort.derive.family import random_vehicles
 from ridecomfort.examples import example_names, load_example
-from ridecomfort.family import random_vehicles
-from ridecomfort.matrixfile import loads_matrices, read_matrices
+from ridecomfort.io.matrixfile import loads_matrices, read_matrices
 
 # -- agreement -------------------------------------------------------------------
 
@@ -149,7 +149,7 @@ def test_third_opinion_sympy_lagranges_method():
     """sympy's own LagrangesMethod on the same energies gives the same M, B, C."""
     from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
-    from ridecomfort.energy import energies
+    from ridecomfort.derive.energy import energies
 
     for name in ("half-car", "paper-4-wheel"):
         v = load_example(name)
@@ -263,7 +263,7 @@ def test_family_command(capsys):
 
 
 def test_family_names_the_smallest_failing_vehicle(capsys, monkeypatch):
-    import ridecomfort.assembly as asm
+    import ridecomfort.derive.assembly as asm
 
     real = asm.assemble
 

@@ -1,7 +1,7 @@
 """The energy derivation of a vehicle against hand-derived references.
 
-References are written here from the physics (SPEC.md section 5) or copied
-from the paper (eqs. 5 and 6), independently of ridecomfort.assembly.
+References are written here from the physics (CONTRACT.md section 5) or copied
+from the paper (eqs. 5 and 6), independently of ridecomfort.derive.assembly.
 """
 
 import numpy as np
@@ -11,7 +11,7 @@ from numpy.testing import assert_allclose
 from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
 from ridecomfort import LinearSystem, Vehicle
-from ridecomfort.energy import Energies, derive_system, energies, equations
+from ridecomfort.derive.energy import Energies, derive_system, energies, equations
 from ridecomfort.examples import example_names, load_example
 
 S = sp.symbols

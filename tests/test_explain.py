@@ -6,18 +6,12 @@ import pytest
 import sympy as sp
 
 from ridecomfort import Vehicle
-from ridecomfort.assembly import assemble
-from ridecomfort.energy import derive_system
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.derive.energy import derive_system
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.explain import (
-    attribute,
-    explain,
-    latex_name,
-    symbol_table,
-    system_html,
-    system_latex_display,
-)
+from ridecomfort.io.formats import latex_name, system_html, system_latex_display
+from ridecomfort.teaching.explain import attribute, explain, symbol_table
 
 S = sp.Symbol
 

@@ -12,7 +12,7 @@ from hypothesis import assume, given, note
 from hypothesis import strategies as st
 
 from ridecomfort.exceptions import FormulaError, InputError
-from ridecomfort.formula import MAX_DEPTH, MAX_EXPONENT, MAX_LENGTH, parse_formula
+from ridecomfort.io.formula import MAX_DEPTH, MAX_EXPONENT, MAX_LENGTH, parse_formula
 
 S = sympy.Symbol
 c1, c2, a1, a2, b1, b2, x, y, z = sympy.symbols("c1 c2 a1 a2 b1 b2 x y z")
@@ -95,9 +95,9 @@ def test_names_are_plain_symbols_not_constants():
 
 @pytest.mark.parametrize("example", ["paper-4-wheel", "car", "bus", "truck-8-wheel", "half-car"])
 def test_every_spec_symbol_name_of_the_examples(example):
-    """Each SPEC.md section 6 symbol the examples use reads back as that very symbol."""
+    """Each CONTRACT.md section 6 symbol the examples use reads back as that very symbol."""
+    from ridecomfort.derive.parameters import parameters
     from ridecomfort.examples import load_example
-    from ridecomfort.parameters import parameters
 
     symbols = parameters(load_example(example), symbolic=True).values
     assert symbols

@@ -7,9 +7,8 @@ import pytest
 from numpy.testing import assert_allclose
 from test_statespace import quarter_car
 
-from ridecomfort.assembly import assemble
-from ridecomfort.exceptions import InputError
-from ridecomfort.frequency import (
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.frequency import (
     frequency_grid,
     frequency_response,
     iso8608_response,
@@ -18,8 +17,9 @@ from ridecomfort.frequency import (
     road_psd_response,
     wheelbase_filter,
 )
-from ridecomfort.statespace import state_form, to_statespace
-from ridecomfort.vehicle import Vehicle
+from ridecomfort.dynamics.statespace import state_form, to_statespace
+from ridecomfort.exceptions import InputError
+from ridecomfort.model.vehicle import Vehicle
 
 EXAMPLES = ("paper-4-wheel", "car", "bus", "truck-8-wheel", "half-car")
 
@@ -401,7 +401,7 @@ def test_a_vehicle_that_does_not_fit_the_system(name):
 
 
 def test_vehicle_of():
-    from ridecomfort.fit import vehicle_of
+    from ridecomfort.dynamics.fit import vehicle_of
 
     v = plane_car()
     s = assemble(v)

@@ -8,10 +8,10 @@ from dataclasses import replace
 import pytest
 import sympy as sp
 
-import ridecomfort.assembly
-import ridecomfort.energy
+import ridecomfort.derive.assembly
+import ridecomfort.derive.energy
 from ridecomfort.exceptions import InputError
-from ridecomfort.induction import (
+from ridecomfort.teaching.induction import (
     CLAIMS,
     axle_order,
     closed_form_increment,
@@ -51,7 +51,7 @@ def test_generic_vehicle_signs_and_symbols():
     assert [a.number for a in v.axles] == [1, 3, 2, 4]
     assert [a.x > 0 for a in v.axles] == [True, True, False, False]
     assert (v.n, v.p, v.m) == (2, 3, 8)
-    B = ridecomfort.assembly.assemble(v, symbolic=True).B
+    B = ridecomfort.derive.assembly.assemble(v, symbolic=True).B
     # no damper is zero, so every one is a symbol
     assert {S("k1"), S("k4"), S("kg3"), S("bc2")} <= B.free_symbols
     plane = generic_vehicle(3, 1, kind="multi_point", model="plane", unsprung=False)
@@ -217,8 +217,8 @@ def test_a_wrong_formal_entry_fails(monkeypatch, cli):
             i = system.dof.index("body.roll")
             # a wrong roll stiffness that grows with the axle count
             mats["C"][i, i] += len(vehicle.axles) * S("c1")
-    monkeypatch.setattr(ridecomfort.assembly, "assemble",
-                        _planted(ridecomfort.assembly.assemble, wrong))
+    monkeypatch.setattr(ridecomfort.derive.assembly, "assemble",
+                        _planted(ridecomfort.derive.assembly.assemble, wrong))
     r = walk()
     assert not r.ok
     assert statuses(r, "formal_derived") == ["PASS"] * 3 + ["FAIL"] * 3
@@ -241,8 +241,8 @@ def test_a_wrong_derived_entry_fails_its_claim(monkeypatch, claim, change):
     def only_last(vehicle, system, mats):
         if vehicle.n == 2 and len(vehicle.axles) == 4:
             change(vehicle, system, mats)
-    monkeypatch.setattr(ridecomfort.energy, "derive_system",
-                        _planted(ridecomfort.energy.derive_system, only_last))
+    monkeypatch.setattr(ridecomfort.derive.energy, "derive_system",
+                        _planted(ridecomfort.derive.energy.derive_system, only_last))
     r = walk()
     assert not r.ok
     assert statuses(r, claim)[-1] == "FAIL"
@@ -253,8 +253,8 @@ def test_unchanged_claim_fails_when_an_axle_touches_c12(monkeypatch):
     def touch(vehicle, system, mats):
         if len(vehicle.axles) == 3:
             _symmetric(mats, system, "a1.z", "body.z", S("c3"))
-    monkeypatch.setattr(ridecomfort.energy, "derive_system",
-                        _planted(ridecomfort.energy.derive_system, touch))
+    monkeypatch.setattr(ridecomfort.derive.energy, "derive_system",
+                        _planted(ridecomfort.derive.energy.derive_system, touch))
     r = walk()
     assert statuses(r, "unchanged")[4] == "FAIL"
     assert "[c12] changed by [a1.z, body.z]" in r.steps[4].claims[7].evidence

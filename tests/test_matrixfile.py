@@ -10,7 +10,7 @@ import pytest
 import sympy
 
 from ridecomfort.exceptions import InputError
-from ridecomfort.matrixfile import (
+from ridecomfort.io.matrixfile import (
     MatrixFile,
     align,
     loads_matrices,
@@ -301,11 +301,11 @@ def test_as_array_with_values_and_missing_entries():
 
 
 def _paper_4_wheel_potential(added):
-    """Π of SPEC.md section 5 for the 4-wheel reduced model, written here by hand."""
+    """Π of CONTRACT.md section 5 for the 4-wheel reduced model, written here by hand."""
     z, phi, theta = sympy.symbols("z phi theta")
     zs = sympy.symbols(f"z1:{added + 1}")
 
-    def w(x, y):  # SPEC-2
+    def w(x, y):  # C-2
         return z - y * phi + x * theta
 
     Pi = 0
@@ -322,8 +322,8 @@ def _example(name):
 
 
 def _names_of(example):
+    from ridecomfort.derive.parameters import parameters
     from ridecomfort.examples import load_example
-    from ridecomfort.parameters import parameters
 
     vehicle = load_example(example)
     return vehicle, {s.name for s in parameters(vehicle, symbolic=True).values}

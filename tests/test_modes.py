@@ -8,9 +8,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
+from ridecomfort.dynamics.modes import energy_shares, modes
 from ridecomfort.exceptions import InputError
-from ridecomfort.modes import energy_shares, modes
-from ridecomfort.system import LinearSystem
+from ridecomfort.model.system import LinearSystem
 
 EXAMPLES = ("paper-4-wheel", "car", "bus", "truck-8-wheel", "half-car")
 
@@ -24,7 +24,7 @@ def system(M, B, C, dof, inputs=("h1",), Kh=None):
 
 
 def bounce_pitch(m=1200.0, iy=1800.0, c1=3.2e4, c2=3.8e4, a1=1.2, a2=1.5, b=0.0):
-    """Plane reduced 2-DOF model, q = [body.z, body.pitch], w(x) = z + x theta (SPEC-2)."""
+    """Plane reduced 2-DOF model, q = [body.z, body.pitch], w(x) = z + x theta (C-2)."""
     C = np.array([[c1 + c2, c1 * a1 - c2 * a2], [c1 * a1 - c2 * a2, c1 * a1**2 + c2 * a2**2]])
     return system(np.diag([m, iy]), b * C, C, ("body.z", "body.pitch"), ("h1", "h2"),
                   Kh=np.array([[c1, c2], [c1 * a1, -c2 * a2]]))
@@ -188,7 +188,7 @@ def test_modal_invariants(s):
     assert (r.undamped_share >= 1 / n - 1e-12).all()
     # the poles: one entry per mode, together all 2n eigenvalues of -L
     assert len(r.damped_hz) == n
-    from ridecomfort.statespace import state_form
+    from ridecomfort.dynamics.statespace import state_form
 
     eig = np.linalg.eigvals(state_form(s).A)
     ours = np.concatenate([r.poles[:, 0], r.poles[:, 1]])
@@ -229,7 +229,7 @@ def test_not_positive_definite_mass():
 
 @pytest.mark.parametrize("name", EXAMPLES)
 def test_examples(name):
-    assembly = pytest.importorskip("ridecomfort.assembly")
+    assembly = pytest.importorskip("ridecomfort.derive.assembly")
     from ridecomfort.examples import load_example
 
     vehicle = load_example(name)
@@ -264,8 +264,8 @@ def test_examples(name):
 @pytest.mark.parametrize("name", ["car", "half-car"])
 def test_symbolic_and_energy_systems_give_the_same_modes(name):
     """modes() works on any LinearSystem: symbolic (made numeric) or from Lagrange's equation."""
-    assembly = pytest.importorskip("ridecomfort.assembly")
-    energy = pytest.importorskip("ridecomfort.energy")
+    assembly = pytest.importorskip("ridecomfort.derive.assembly")
+    energy = pytest.importorskip("ridecomfort.derive.energy")
     from ridecomfort.examples import load_example
 
     v = load_example(name)

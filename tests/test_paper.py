@@ -10,9 +10,9 @@ import pytest
 import sympy as sp
 
 from ridecomfort.exceptions import InputError
-from ridecomfort.formula import parse_formula
-from ridecomfort.matrixfile import read_matrices
-from ridecomfort.paper import check_paper, load_printed, paper_vehicle, reading
+from ridecomfort.io.formula import parse_formula
+from ridecomfort.io.matrixfile import read_matrices
+from ridecomfort.teaching.paper import check_paper, load_printed, paper_vehicle, reading
 
 S = sp.Symbol
 

@@ -8,7 +8,9 @@ from numpy.testing import assert_allclose
 from scipy.integrate import quad
 from scipy.signal import csd, welch
 
+from ridecomfort.cli.roadspec import parse_road, road_help
 from ridecomfort.exceptions import InputError
+from ridecomfort.model.vehicle import Vehicle
 from ridecomfort.road import (
     ISO8608_CLASSES,
     ISO8608_N0,
@@ -22,13 +24,10 @@ from ridecomfort.road import (
     iso8608,
     iso8608_psd,
     isotropic_coherence,
-    parse_road,
     read_profile_csv,
-    road_help,
     wheel_inputs,
     wheel_offsets,
 )
-from ridecomfort.vehicle import Vehicle
 
 SHAPES = [
     Bump(0.05, 0.5, 1.0),

@@ -1,4 +1,4 @@
-"""Time response (ridecomfort.simulate) against analytic references and between methods."""
+"""Time response (ridecomfort.dynamics.simulate) against analytic references and between methods."""
 
 import math
 from dataclasses import replace
@@ -8,12 +8,13 @@ import pytest
 from numpy.testing import assert_allclose
 from test_channels import half_car_system, reduced_car_system
 
-from ridecomfort.assembly import assemble
-from ridecomfort.channels import derived_channels
+from ridecomfort.cli.roadspec import parse_road
+from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.channels import derived_channels
+from ridecomfort.dynamics.simulate import simulate, time_grid
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.road import Bump, Flat, Ramp, Road, Sine, parse_road, wheel_offsets
-from ridecomfort.simulate import simulate, time_grid
+from ridecomfort.road import Bump, Flat, Ramp, Road, Sine, wheel_offsets
 
 BUMP_LEFT = parse_road("bump:height=0.05,length=0.5,start=0.5,track=left")
 
@@ -100,8 +101,8 @@ def test_constant_input_stretches_by_doubling_equal_the_sample_by_sample_recursi
     of Phi by squaring and the equilibrium solve differ from repeated
     products by round-off only (about 1e-13 of the peak seen).
     """
+    from ridecomfort.dynamics.simulate import _exact_response, _hermite, _hold, _state_form
     from ridecomfort.road import wheel_inputs
-    from ridecomfort.simulate import _exact_response, _hermite, _hold, _state_form
 
     v = load_example("truck-8-wheel")
     s = assemble(v)
@@ -137,7 +138,7 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     """simulate's numpy-only expm (Higham 2005, Padé 13) is as accurate as scipy's."""
     from scipy.linalg import expm
 
-    from ridecomfort.simulate import _expm, _state_form
+    from ridecomfort.dynamics.simulate import _expm, _state_form
 
     # exact values: a rotation (skew matrix), a diagonal, a nilpotent Jordan block, zero
     for angle in (1e-3, 0.7, 3.0, 50.0):

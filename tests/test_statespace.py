@@ -8,13 +8,13 @@ from hypothesis import given
 from hypothesis import strategies as st
 from numpy.testing import assert_allclose
 
+from ridecomfort.dynamics.statespace import output_map, state_form, to_statespace
 from ridecomfort.exceptions import InputError
-from ridecomfort.statespace import output_map, state_form, to_statespace
-from ridecomfort.system import LinearSystem
+from ridecomfort.model.system import LinearSystem
 
 
 def quarter_car(ms=400.0, mu=40.0, cw=2.0e4, cg=2.0e5, kw=1.5e3, kg=50.0):
-    """Quarter car, q = [body.z, w1.z], h = [h1]: hand-derived from SPEC section 5."""
+    """Quarter car, q = [body.z, w1.z], h = [h1]: hand-derived from CONTRACT.md section 5."""
     M = np.diag([ms, mu])
     C = np.array([[cw, -cw], [-cw, cw + cg]])
     B = np.array([[kw, -kw], [-kw, kw + kg]])
@@ -75,7 +75,7 @@ def test_state_form_reproduces_second_order_equations(s, seed):
 
 @given(random_systems(), st.integers(0, 2**32 - 1))
 def test_statespace_outputs_are_q_qdot_qddot(s, seed):
-    """Cz x + Dz u gives the displacement, velocity and the acceleration of SPEC-1."""
+    """Cz x + Dz u gives the displacement, velocity and the acceleration of C-1."""
     rng = np.random.default_rng(seed)
     n, k = s.n_dof, len(s.inputs)
     q, qd = rng.normal(size=n), rng.normal(size=n)

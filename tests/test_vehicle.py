@@ -1,4 +1,4 @@
-"""The vehicle description: every rule of SPEC.md section 3 names its key."""
+"""The vehicle description: every rule of CONTRACT.md section 3 names its key."""
 
 from __future__ import annotations
 

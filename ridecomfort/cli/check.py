@@ -29,7 +29,7 @@ def register(sub) -> None:
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
     p.add_argument("--symbolic", action="store_true",
-                   help="compare exactly in the symbols of SPEC.md section 6")
+                   help="compare exactly in the symbols of CONTRACT.md section 6")
     p.add_argument("--against", metavar="MATRICES",
                    help="JSON or TOML file of M, B, C, Kh, Bh (numbers or formulas) to check "
                    "against the energy derivation of the vehicle")
@@ -69,7 +69,7 @@ def _axle_range(text: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..crosscheck import DEFAULT_RTOL
+    from ..derive.crosscheck import DEFAULT_RTOL
     from ..exceptions import InputError
 
     rtol = DEFAULT_RTOL if args.rtol is None else args.rtol
@@ -82,13 +82,13 @@ def run(args: argparse.Namespace) -> int:
         return _family(args, rtol)
     vehicle = load_vehicle(args)
     if args.against:
-        from ..crosscheck import check_against
-        from ..matrixfile import read_matrices
+        from ..derive.crosscheck import check_against
+        from ..io.matrixfile import read_matrices
 
         report = check_against(vehicle, read_matrices(args.against), rtol=rtol)
         labels = ("given", "derived")
     else:
-        from ..crosscheck import crosscheck
+        from ..derive.crosscheck import crosscheck
 
         report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol)
         labels = ("formal", "derived")
@@ -133,8 +133,8 @@ def _val(v) -> str:
 
 
 def _family(args: argparse.Namespace, rtol: float) -> int:
-    from ..crosscheck import crosscheck
-    from ..family import random_vehicles
+    from ..derive.crosscheck import crosscheck
+    from ..derive.family import random_vehicles
 
     axles = _axle_range(args.axles)
     rows: dict[tuple[str, str, int], list] = {}

@@ -63,7 +63,7 @@ MAX_SPEEDS = 200
 
 
 def register(subparsers) -> None:
-    from ..road import road_help
+    from .roadspec import road_help
 
     parser = subparsers.add_parser(
         "comfort", help="ISO 2631-1 comfort (a_w, VDV, crest factor, Annex C) on a road",
@@ -105,7 +105,7 @@ def register(subparsers) -> None:
 def parse_speeds(text: str) -> list[float]:
     """``V``, ``START:STOP:STEP`` (STOP included when on the grid) or ``V1,V2,...``, m/s."""
     from ..exceptions import InputError
-    from ..validate import finite
+    from ..model.validate import finite
 
     raw = str(text).strip()
 
@@ -153,7 +153,7 @@ def _check(args: argparse.Namespace) -> None:
 def _road(args, vehicle):
     import numpy as np
 
-    from ..road import parse_road
+    from .roadspec import parse_road
 
     halves = [a.half_track for a in vehicle.axles if a.half_track is not None]
     width = 2.0 * float(np.mean(halves)) if halves else None
@@ -165,8 +165,8 @@ def _road(args, vehicle):
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..assembly import assemble
     from ..comfort.report import comfort_points, comfort_report, speed_sweep
+    from ..derive.assembly import assemble
     from ..exceptions import InputError
 
     _check(args)

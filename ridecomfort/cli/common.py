@@ -25,7 +25,7 @@ def add_vehicle_arguments(parser: argparse.ArgumentParser) -> None:
 def load_vehicle(args: argparse.Namespace):
     """The vehicle named by FILE or --example (default: the 8-wheel truck)."""
     from ..examples import load_example
-    from ..vehicle import load
+    from ..model.vehicle import load
 
     if args.file and args.example:
         raise InputError("give either FILE or --example, not both")

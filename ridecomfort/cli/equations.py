@@ -26,7 +26,7 @@ def register(sub) -> None:
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
     p.add_argument("--numeric", action="store_true",
-                   help="numbers instead of the symbols of SPEC.md section 6")
+                   help="numbers instead of the symbols of CONTRACT.md section 6")
     add_format_argument(p, ("text", "latex"))
     p.set_defaults(run=run)
 
@@ -36,7 +36,7 @@ def _terms(row, names: list[str]) -> list[tuple[object, str]]:
 
 
 def _text_sum(terms: list[tuple[object, str]]) -> str:
-    from ..formats import entry_text
+    from ..io.formats import entry_text
 
     out = ""
     for coef, name in terms:
@@ -78,7 +78,7 @@ def _latex_sum(terms: list[tuple[object, str]]) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..energy import derive_system
+    from ..derive.energy import derive_system
     from .common import load_vehicle
 
     vehicle = load_vehicle(args)

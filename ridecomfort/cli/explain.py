@@ -22,7 +22,7 @@ def register(sub) -> None:
         "explain", help="the block layout n | p | m and where each matrix member comes from",
         description="Show the paper's block layout of a vehicle (n added-mass, p body and m wheel "
         "DOF, which element gives which rows), the 3 x 3 grid of submatrices [c11] ... [c33] "
-        "with their sizes, and each non-zero submatrix of M, B, C in the symbols of SPEC.md "
+        "with their sizes, and each non-zero submatrix of M, B, C in the symbols of CONTRACT.md "
         "section 6 with every member traced to the element it comes from.",
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
@@ -35,7 +35,7 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..explain import explain
+    from ..teaching.explain import explain
 
     vehicle = load_vehicle(args)
     ex = explain(vehicle, method=args.method, only=args.block)

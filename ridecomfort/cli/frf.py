@@ -44,7 +44,7 @@ RMS_POINTS = 8001
 
 
 def register(subparsers) -> None:
-    from ..channels import channel_help
+    from ..dynamics.channels import channel_help
 
     parser = subparsers.add_parser(
         "frf", help="frequency response from the road to a channel at a speed",
@@ -108,8 +108,8 @@ def _per_metre(unit: str) -> str:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from ..assembly import assemble
-    from ..frequency import frequency_grid, iso8608_response, road_frequency_response
+    from ..derive.assembly import assemble
+    from ..dynamics.frequency import frequency_grid, iso8608_response, road_frequency_response
 
     _check(args)
     vehicle = load_vehicle(args)

@@ -77,7 +77,7 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..induction import walk
+    from ..teaching.induction import walk
 
     report = walk(axles=args.axles, added=args.added, kind=args.kind, unsprung=args.unsprung,
                   model=args.model)

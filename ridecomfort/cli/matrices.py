@@ -27,7 +27,7 @@ def register(sub) -> None:
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
     p.add_argument("--symbolic", action="store_true",
-                   help="entries in the symbols of SPEC.md section 6 instead of numbers")
+                   help="entries in the symbols of CONTRACT.md section 6 instead of numbers")
     p.add_argument("--method", choices=("formal", "lagrange"), default="formal",
                    help="formal: the paper's block assembly (default); lagrange: the energy "
                    "derivation")
@@ -38,16 +38,16 @@ def register(sub) -> None:
 def build_system(vehicle, *, method: str, symbolic: bool):
     """The system of `vehicle` by the named method."""
     if method == "lagrange":
-        from ..energy import derive_system
+        from ..derive.energy import derive_system
 
         return derive_system(vehicle, symbolic=symbolic)
-    from ..assembly import assemble
+    from ..derive.assembly import assemble
 
     return assemble(vehicle, symbolic=symbolic)
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..formats import system_json, system_latex, system_text
+    from ..io.formats import system_json, system_latex, system_text
 
     vehicle = load_vehicle(args)
     system = build_system(vehicle, method=args.method, symbolic=args.symbolic)

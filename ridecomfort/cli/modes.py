@@ -30,8 +30,8 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..assembly import assemble
-    from ..modes import modes
+    from ..derive.assembly import assemble
+    from ..dynamics.modes import modes
 
     vehicle = load_vehicle(args)
     result = modes(assemble(vehicle))

@@ -36,7 +36,7 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..paper import check_paper, load_printed
+    from ..teaching.paper import check_paper, load_printed
 
     report = check_paper(load_printed(args.data))
     if args.format == "json":

@@ -48,9 +48,9 @@ _NOTE_SAMPLES = 200_000
 
 
 def register(subparsers) -> None:
-    from ..channels import channel_help
-    from ..road import road_help
-    from ..simulate import METHODS
+    from ..dynamics.channels import channel_help
+    from ..dynamics.simulate import METHODS
+    from .roadspec import road_help
 
     parser = subparsers.add_parser(
         "simulate", help="time response to a bump, pothole, sine, ramp, ISO 8608 or measured road",
@@ -94,10 +94,10 @@ def _check(args: argparse.Namespace) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..assembly import assemble
-    from ..channels import derived_channels, main_channels
-    from ..road import parse_road
-    from ..simulate import simulate, time_grid
+    from ..derive.assembly import assemble
+    from ..dynamics.channels import derived_channels, main_channels
+    from ..dynamics.simulate import simulate, time_grid
+    from .roadspec import parse_road
 
     _check(args)
     vehicle = load_vehicle(args)

@@ -4,10 +4,10 @@ Two ways to the same figures, which must agree:
 
 Frequency domain (``method="frequency"``, random ISO 8608 roads)
     Exact for a stationary Gaussian response.  For each point's acceleration
-    channel y (:mod:`ridecomfort.channels`) the one-sided PSD to the road at
+    channel y (:mod:`ridecomfort.dynamics.channels`) the one-sided PSD to the road at
     speed v is ``S_y(f) = sum_j |sum_t H_yt(f) F_tj(f)|^2``, with ``H_yt`` the
     frequency response from track t to y with the wheelbase filter
-    (:func:`ridecomfort.frequency.road_frequency_response`) and ``F`` a
+    (:func:`ridecomfort.dynamics.frequency.road_frequency_response`) and ``F`` a
     square root of the temporal cross-spectral matrix of the two tracks,
     ``S_r = F F^T = G(f) [[1, rho], [rho, 1]]``, ``G(f) = Gd(f/v)/v``,
     rho the left/right coherence of the road (ISO 8608:2016, Annex C:
@@ -43,7 +43,7 @@ Frequency domain (``method="frequency"``, random ISO 8608 roads)
     Crest factor and MTVV need a time history: not given (``nan``).
 
 Time domain (``method="time"``, any road)
-    :func:`ridecomfort.simulate.simulate` on the road at the same speed (the
+    :func:`ridecomfort.dynamics.simulate.simulate` on the road at the same speed (the
     vehicle starts at rest, in static equilibrium), the channel weighted by
     :func:`ridecomfort.comfort.apply_weighting` (exact FFT, at rest before
     the record: ``periodic=False``), the first ``settle`` seconds dropped
@@ -96,9 +96,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..dynamics.fit import vehicle_of
 from ..exceptions import InputError
-from ..fit import vehicle_of
-from ..validate import finite, positive
+from ..model.validate import finite, positive
 from .metrics import (
     COMFORT_FACTORS,
     VibrationEvaluation,
@@ -219,7 +219,7 @@ def parse_point(text: str, vehicle, *, rotational: bool = False) -> ComfortPoint
         ``a1`` ... ``aN`` (added mass i, its CG's vertical acceleration
         ``a{i}.z:acc``), an added mass's name (``"driver seat"``), ``body``
         (the body CG) or ``body:x=X,y=Y`` (a body point, m from the CG,
-        SPEC-2; plane model ``body:x=X``).
+        C-2; plane model ``body:x=X``).
     vehicle : Vehicle
     rotational : bool
         Also evaluate the roll and pitch accelerations at a seat (We, ISO
@@ -286,7 +286,7 @@ def comfort_points(vehicle, at: Iterable[str] | None = None, *,
     at : iterable of str, optional
         :func:`parse_point` forms; repeated points are listed once.  Default:
         the seats - the added masses of kind ``one_point`` whose name says
-        ``seat`` - or, if no name does, every ``one_point`` mass (SPEC.md
+        ``seat`` - or, if no name does, every ``one_point`` mass (CONTRACT.md
         section 3), or the body CG if there is none.
     rotational : bool
         As :func:`parse_point`.
@@ -431,7 +431,7 @@ class TimeRecord:
     samples : int
         Samples of the evaluated record (``duration / dt``).
     integrator : str
-        :func:`ridecomfort.simulate.simulate` method.
+        :func:`ridecomfort.dynamics.simulate.simulate` method.
     """
 
     dt: float
@@ -672,7 +672,7 @@ def _spectral_factor(road, f: np.ndarray, speed: float) -> np.ndarray:
 
 def _weighted_psd(system, vehicle, road, f, speed, channels, names) -> np.ndarray:
     """``|W|^2 S_y`` at f for every channel, shape (n_freq, n_channels)."""
-    from ..frequency import road_frequency_response
+    from ..dynamics.frequency import road_frequency_response
 
     tr = road_frequency_response(system, f, speed=speed, vehicle=vehicle, outputs=list(channels),
                                  tracks="separate")
@@ -727,7 +727,7 @@ def _axis_figures(point: ComfortPoint, values: dict, units: dict) -> PointComfor
 
 
 def _units(system, vehicle, channels) -> dict[str, str]:
-    from ..channels import channel_matrices
+    from ..dynamics.channels import channel_matrices
 
     cm = channel_matrices(system, vehicle, list(channels))
     return dict(zip(cm.names, cm.units, strict=True))
@@ -745,7 +745,7 @@ def _vehicle(system, vehicle):
 
 def _system(system, vehicle):
     if system is None:
-        from ..assembly import assemble
+        from ..derive.assembly import assemble
 
         system = assemble(vehicle)
     if getattr(system, "symbolic", False):
@@ -765,7 +765,7 @@ def frequency_comfort(system, road, *, vehicle=None, speed: float, duration: flo
     Parameters
     ----------
     system : LinearSystem or None
-        The vehicle's equations (None: :func:`ridecomfort.assembly.assemble`).
+        The vehicle's equations (None: :func:`ridecomfort.derive.assembly.assemble`).
     road : Road
         A random road with a ``spectrum`` (:func:`ridecomfort.road.iso8608`):
         its PSD, band and left/right coherence are used; a road on one track
@@ -885,7 +885,7 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
     Parameters
     ----------
     system : LinearSystem or None
-        None: :func:`ridecomfort.assembly.assemble`.
+        None: :func:`ridecomfort.derive.assembly.assemble`.
     road : Road
         Any road (:func:`ridecomfort.road.parse_road`).
     vehicle : Vehicle, optional
@@ -903,7 +903,7 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         :func:`settling_time` (plus the arrival of a sine at the last axle)
         on a stationary road, 0 on a transient one.
     method : {"exact", "rk45", "dop853"}
-        :func:`ridecomfort.simulate.simulate` method.
+        :func:`ridecomfort.dynamics.simulate.simulate` method.
 
     Returns
     -------
@@ -913,7 +913,7 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         the road's spectrum).
     """
     vehicle = _vehicle(system, vehicle)
-    from ..simulate import simulate
+    from ..dynamics.simulate import simulate
 
     v = positive("speed", speed)
     T = positive("duration", duration)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from importlib import resources
 
 from ..exceptions import InputError
-from ..vehicle import Vehicle, loads
+from ..model.vehicle import Vehicle, loads
 
 __all__ = ["EXAMPLES", "example_names", "example_text", "load_example"]
 
@@ -41,5 +41,5 @@ def example_text(name: str) -> str:
 
 
 def load_example(name: str) -> Vehicle:
-    """The built-in example `name` as a validated :class:`~ridecomfort.vehicle.Vehicle`."""
+    """The built-in example `name` as a validated :class:`~ridecomfort.model.vehicle.Vehicle`."""
     return loads(example_text(name), source=f"example {name}")

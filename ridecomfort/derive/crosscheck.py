@@ -32,8 +32,8 @@ from typing import Any
 
 import numpy as np
 
-from .system import LinearSystem
-from .vehicle import Vehicle
+from ..model.system import LinearSystem
+from ..model.vehicle import Vehicle
 
 __all__ = ["Mismatch", "CrosscheckReport", "compare", "crosscheck", "check_against",
            "DEFAULT_RTOL"]
@@ -214,7 +214,7 @@ def crosscheck(vehicle: Vehicle, *, symbolic: bool = False,
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Compare in the symbols of SPEC.md section 6, exactly (default: numbers).
+        Compare in the symbols of CONTRACT.md section 6, exactly (default: numbers).
     rtol : float, optional
         Numeric tolerance (module docstring).
 
@@ -235,8 +235,8 @@ def check_against(vehicle: Vehicle, matrix_file, *,
     """Matrices from a paper or another program against the energy derivation.
 
     Research validation: the user's matrices (a
-    :class:`~ridecomfort.matrixfile.MatrixFile`) take the place of the formal
-    side.  With formulas (any symbol of SPEC.md section 6) the comparison is
+    :class:`~ridecomfort.io.matrixfile.MatrixFile`) take the place of the formal
+    side.  With formulas (any symbol of CONTRACT.md section 6) the comparison is
     exact against the symbolic derivation; with numbers only it is numeric
     with the tolerance of the module docstring.  Entries the file leaves out
     (``"..."``) are skipped and counted in ``skipped``.
@@ -246,7 +246,7 @@ def check_against(vehicle: Vehicle, matrix_file, *,
     vehicle : Vehicle
         The vehicle the matrices are claimed to describe.
     matrix_file : MatrixFile
-        From :func:`ridecomfort.matrixfile.read_matrices`; rows in any order
+        From :func:`ridecomfort.io.matrixfile.read_matrices`; rows in any order
         when it names them with ``dof``.
     rtol : float, optional
 
@@ -257,8 +257,8 @@ def check_against(vehicle: Vehicle, matrix_file, *,
     """
     from dataclasses import replace
 
+    from ..io.matrixfile import align
     from .energy import derive_system
-    from .matrixfile import align
 
     given = align(matrix_file, vehicle.dof, vehicle.inputs)
     symbolic = bool(given.free_symbols)
@@ -271,7 +271,7 @@ def check_against(vehicle: Vehicle, matrix_file, *,
     for k in names:
         want = derived.matrix(k).shape
         if mats[k].shape != want:
-            from .exceptions import InputError
+            from ..exceptions import InputError
 
             raise InputError(f"{k}: the file's matrix is {mats[k].shape[0]} x "
                              f"{mats[k].shape[1]}, the vehicle's is {want[0]} x {want[1]}")

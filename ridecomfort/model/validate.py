@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from .exceptions import InputError
+from ..exceptions import InputError
 
 __all__ = ["finite", "positive"]
 

@@ -1,4 +1,4 @@
-"""The linear system M q'' + B q' + C q = Kh h + Bh h' (SPEC-1)."""
+"""The linear system M q'' + B q' + C q = Kh h + Bh h' (C-1)."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ class LinearSystem:
     Bh : ndarray or sympy.ImmutableMatrix, shape (n_dof, n_inputs), N s/m
         Coefficients of the road height rates h'.
     dof : tuple of str
-        Names of the generalized coordinates, SPEC.md section 4 order.
+        Names of the generalized coordinates, CONTRACT.md section 4 order.
     inputs : tuple of str
         Names of the road inputs (``h1L``, ``h1R``, ...).
     n, p, m : int
@@ -137,12 +137,12 @@ class LinearSystem:
 
     def _repr_latex_(self) -> str:
         """M, B, C, Kh, Bh as one ``$$ ... $$`` display (Jupyter, nbconvert)."""
-        from .explain import system_latex_display
+        from ..io.formats import system_latex_display
 
         return system_latex_display(self)
 
     def _repr_html_(self) -> str:
         """HTML tables with DOF names and the block rules n | p | m (Jupyter)."""
-        from .explain import system_html
+        from ..io.formats import system_html
 
         return system_html(self)

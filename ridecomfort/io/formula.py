@@ -3,7 +3,7 @@
 Matrix entries given as text (``"2*(c1*a1 - c2*a2)"``) are read by a small
 tokenizer and recursive-descent parser of our own, which builds the sympy
 expression directly with sympy's constructors.  Nothing from the text ever
-reaches ``eval``, ``exec``, ``sympify`` or ``parse_expr`` (SPEC.md section 6).
+reaches ``eval``, ``exec``, ``sympify`` or ``parse_expr`` (CONTRACT.md section 6).
 
 Grammar (Python's precedence and associativity)::
 
@@ -24,11 +24,11 @@ Numbers
     has at most 400 significant digits and an exponent ``|e| <= 400``.
 Names
     ASCII letters, digits and ``_``, starting with a letter: the symbols of
-    SPEC.md section 6 (``M``, ``Ix``, ``a1``, ``cg2``, ``eX1``, ``dx1_2``,
+    CONTRACT.md section 6 (``M``, ``Ix``, ``a1``, ``cg2``, ``eX1``, ``dx1_2``,
     ``cc2_3``, ...).  Names starting with ``_``, containing ``__`` or equal to a
     Python keyword are refused.  Every name is a plain ``sympy.Symbol(name)``
     (no assumptions, so it compares equal to the symbols of
-    :mod:`ridecomfort.parameters`); ``E``, ``I`` and ``pi`` are symbols too,
+    :mod:`ridecomfort.derive.parameters`); ``E``, ``I`` and ``pi`` are symbols too,
     not constants.
 
 Everything else is a :class:`~ridecomfort.exceptions.FormulaError` whose
@@ -48,7 +48,7 @@ from collections.abc import Collection, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from .exceptions import FormulaError
+from ..exceptions import FormulaError
 
 if TYPE_CHECKING:
     import sympy

@@ -1,4 +1,4 @@
-"""The parameters of a vehicle, as numbers or as the symbols of SPEC.md section 6.
+"""The parameters of a vehicle, as numbers or as the symbols of CONTRACT.md section 6.
 
 This is the description seen element by element (body, axle, added mass,
 mount), with the derived per-wheel rates of section 3 already applied: it is
@@ -32,7 +32,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from .vehicle import Vehicle
+from ..model.vehicle import Vehicle
 
 __all__ = ["Parameters", "AxleParameters", "AddedParameters", "MountParameters", "parameters"]
 
@@ -109,7 +109,7 @@ class Parameters:
 
 
 def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
-    """The vehicle's parameters, as numbers or as the symbols of SPEC.md section 6.
+    """The vehicle's parameters, as numbers or as the symbols of CONTRACT.md section 6.
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-"""The vehicle description of SPEC.md section 3, validated where it enters.
+"""The vehicle description of CONTRACT.md section 3, validated where it enters.
 
 A description is read from TOML (:func:`load`, :func:`loads`) or from a plain
 mapping (:meth:`Vehicle.from_dict`) into frozen dataclasses.  Every rule of
@@ -24,7 +24,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-from .exceptions import InputError, VehicleSpecError
+from ..exceptions import InputError, VehicleSpecError
 
 __all__ = [
     "Body",
@@ -180,7 +180,7 @@ class Wheel:
 
 @dataclass(frozen=True)
 class Vehicle:
-    """A validated vehicle description (SPEC.md section 3).
+    """A validated vehicle description (CONTRACT.md section 3).
 
     Build it with :func:`load`, :func:`loads` or :meth:`from_dict`.
     """
@@ -257,7 +257,7 @@ class Vehicle:
         """The description as TOML text that :func:`loads` reads back."""
         return _dump_toml(self.to_dict())
 
-    # -- layout (SPEC.md section 4) ---------------------------------------
+    # -- layout (CONTRACT.md section 4) ---------------------------------------
     @property
     def spatial(self) -> bool:
         return self.model == "spatial"

@@ -1,11 +1,11 @@
 """Which vehicle a system describes: the one given, else the one it was built from.
 
 The dynamics functions that need the vehicle's geometry beside the system's
-matrices (the axle positions for the wheelbase delay of SPEC.md section 8,
+matrices (the axle positions for the wheelbase delay of CONTRACT.md section 8,
 the wheel sides for the tracks, the wheel positions for derived channels)
 take it as the keyword ``vehicle=``, default ``system.vehicle``
-(:class:`ridecomfort.system.LinearSystem` keeps the
-:class:`ridecomfort.vehicle.Vehicle` it was assembled from; a system built by
+(:class:`ridecomfort.model.system.LinearSystem` keeps the
+:class:`ridecomfort.model.vehicle.Vehicle` it was assembled from; a system built by
 hand from matrices has none).  :func:`vehicle_of` is that default and the
 check that the two belong together, in one place.
 """
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .exceptions import InputError
+from ..exceptions import InputError
 
 __all__ = ["vehicle_of"]
 
@@ -45,7 +45,7 @@ def vehicle_of(system: Any, vehicle: Any = None, *, where: str = "vehicle") -> A
         Neither a `vehicle` nor a ``system.vehicle``: ``"simulate: give
         vehicle=..., the description the system was built from (axle
         positions for the wheelbase delay)"``.  A vehicle whose road inputs
-        or coordinates (names and order, SPEC.md section 4) differ from the
+        or coordinates (names and order, CONTRACT.md section 4) differ from the
         system's: ``"...: the system (inputs h1, h2; 4 DOF) does not fit the
         vehicle (inputs h1L, h1R, h2L, h2R; 7 DOF)"``.  Equal counts are not
         enough (a car with unsprung masses and a reduced car with five seats

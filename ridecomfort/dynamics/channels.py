@@ -2,7 +2,7 @@
 
 Every channel is ``y = Cq q + Cv q' + Ca q'' + Dh h + Dhd h'`` with constant
 rows (:func:`channel_matrices`), so the same matrices serve the time
-response (:mod:`ridecomfort.simulate`) and the frequency response
+response (:mod:`ridecomfort.dynamics.simulate`) and the frequency response
 (``y(w) = (Cq + i w Cv - w² Ca) q(w) + (Dh + i w Dhd) h(w)``).
 
 Channel names
@@ -12,7 +12,7 @@ name                               quantity                                     
 =================================  ===========================================  ========
 ``body.z``, ``a2.roll``, ...       a generalized coordinate (also ``:disp``)    m, rad
 ``<dof>:vel``, ``<dof>:acc``       its velocity, acceleration                   m/s, m/s²
-``body@x=1.2,y=0.4:acc``           vertical motion of a body point (SPEC-2):    m/s²
+``body@x=1.2,y=0.4:acc``           vertical motion of a body point (C-2):    m/s²
                                    ``w = z - y roll + x pitch``; also ``:disp``,
                                    ``:vel``; plane model ``body@x=1.2:acc``
 ``w1L:travel``                     suspension travel at a wheel, compression    m
@@ -47,8 +47,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .exceptions import InputError
-from .validate import finite
+from ..exceptions import InputError
+from ..model.validate import finite
 
 __all__ = [
     "ChannelMatrices",
@@ -109,7 +109,7 @@ def _index(system) -> dict[str, int]:
 
 
 def _body_gradient(system, x: float, y: float) -> np.ndarray:
-    """Row g with g @ q = w(x, y) = z - y roll + x pitch (SPEC-2)."""
+    """Row g with g @ q = w(x, y) = z - y roll + x pitch (C-2)."""
     idx = _index(system)
     g = np.zeros(len(system.dof))
     if "body.z" not in idx:
@@ -228,7 +228,7 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
     ----------
     system : LinearSystem
         Numeric; its ``dof`` and ``inputs`` name the coordinates and road
-        inputs (SPEC.md section 4).
+        inputs (CONTRACT.md section 4).
     vehicle : Vehicle, optional
         Gives the wheel positions and labels; without it they are read from
         the matrices (each wheel's coupling to the body is ``c (1, -y, x)``).

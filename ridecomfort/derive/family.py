@@ -1,6 +1,6 @@
 """Random vehicle families for ``ridecomfort check --family``.
 
-Draws valid descriptions (SPEC.md section 3) over the whole class the
+Draws valid descriptions (CONTRACT.md section 3) over the whole class the
 description allows: 2-4 axles (or any range), both models, with and without
 unsprung masses, one-point and multi-point added masses with 2-5 mounts,
 lever ratios, zero and non-zero dampers, rigid and elastic tires in the
@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from .vehicle import Vehicle
+from ..model.vehicle import Vehicle
 
 __all__ = ["random_vehicle_dict", "random_vehicles"]
 

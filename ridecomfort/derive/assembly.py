@@ -12,7 +12,7 @@ added masses, and the blocks are then arranged into C (paper eq. 4)::
 M is arranged the same way (eq. 10) and is block-diagonal; B "develops in the
 manner shown for the matrix of elasticity C" (paper, section 2): the same
 rules with the dampers in place of the springs.  The rules, with a body point
-at (x, y) moving by w = z - y·roll + x·pitch (SPEC-2):
+at (x, y) moving by w = z - y·roll + x·pitch (C-2):
 
 ``[c22]`` (paper eqs. 5, 6, 7), sums over wheels w at (x_w, y_w) with wheel
 rate c_w, one-point masses i at (eX_i, eY_i) with spring cc_i, and mounts k of
@@ -67,9 +67,9 @@ from typing import Any
 
 import numpy as np
 
+from ..model.system import LinearSystem
+from ..model.vehicle import Vehicle
 from .parameters import Parameters, parameters
-from .system import LinearSystem
-from .vehicle import Vehicle
 
 __all__ = ["assemble"]
 
@@ -82,7 +82,7 @@ def assemble(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     vehicle : Vehicle
         A validated description.
     symbolic : bool, optional
-        Entries as sympy expressions in the symbols of SPEC.md section 6
+        Entries as sympy expressions in the symbols of CONTRACT.md section 6
         (default False: float arrays).
 
     Returns
@@ -112,7 +112,7 @@ def assemble(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
         layout, matrices = kept
         M, B, C, Kh, Bh = (a.copy() for a in matrices)
         values = {}
-    # the names and block sizes follow from the topology, as the layout does (SPEC-4)
+    # the names and block sizes follow from the topology, as the layout does (CONTRACT.md section 4)
     return LinearSystem(M=M, B=B, C=C, Kh=Kh, Bh=Bh, dof=layout.dof, inputs=layout.inputs,
                         n=layout.n, p=layout.p, m=layout.m, method="formal", values=values,
                         vehicle=vehicle)
@@ -126,7 +126,7 @@ def _topology(vehicle: Vehicle) -> tuple:
 
     ``(spatial, unsprung, axle count, ((kind, mount count) of each added
     mass, in order))``, the arguments of :class:`_Layout`, which is given
-    nothing else.  The block sizes n, p, m, the DOF and input names (SPEC.md
+    nothing else.  The block sizes n, p, m, the DOF and input names (CONTRACT.md
     section 4: by position, kind and side) and every member's place follow
     from it.
     """
@@ -144,7 +144,7 @@ def _layout(vehicle: Vehicle) -> _Layout:
     layout = _LAYOUTS.get(topology)
     if layout is None:
         layout = _Layout(*topology)
-        layout.dof, layout.inputs = vehicle.dof, vehicle.inputs     # the topology's (SPEC-4)
+        layout.dof, layout.inputs = vehicle.dof, vehicle.inputs  # the topology's (CONTRACT.md §4)
         if len(_LAYOUTS) >= _MAX_LAYOUTS:
             _LAYOUTS.clear()
         _LAYOUTS[topology] = layout

@@ -8,11 +8,11 @@ filled without deriving the equations again.  :func:`walk` makes that
 argument something one can watch and check:
 
 - a sequence of generic vehicles (:func:`generic_vehicle`, built with
-  :meth:`Vehicle.from_dict`; every parameter becomes a symbol of SPEC.md
+  :meth:`Vehicle.from_dict`; every parameter becomes a symbol of CONTRACT.md
   section 6), growing one element at a time;
-- at each step the matrices from the energies (:mod:`ridecomfort.energy`,
+- at each step the matrices from the energies (:mod:`ridecomfort.derive.energy`,
   Lagrange's equation) and from the block pattern
-  (:func:`ridecomfort.assembly.assemble`), and the increment from the previous
+  (:func:`ridecomfort.derive.assembly.assemble`), and the increment from the previous
   step, block by block: the new rows and columns and the old members that
   gain terms;
 - the paper's structural claims (:data:`CLAIMS`), each PASS or FAIL with its
@@ -32,7 +32,7 @@ element (axle number and side), not by row position, since a new front
 axle's wheels are listed before the rear ones.
 
 The induction step in general.  T, Π and R are sums over the elements
-(SPEC.md section 5), each term a quadratic form in the coordinates that one
+(CONTRACT.md section 5), each term a quadratic form in the coordinates that one
 element touches, so adding an element (an axle, an added mass) adds exactly
 its own terms to M, B, C, Kh, Bh.  :func:`closed_form_increment` writes that
 increment in the paper's block form from the new element's symbols alone
@@ -55,9 +55,9 @@ import textwrap
 from dataclasses import dataclass, field
 from typing import Any
 
-from .exceptions import InputError
-from .system import LinearSystem
-from .vehicle import Vehicle
+from ..exceptions import InputError
+from ..model.system import LinearSystem
+from ..model.vehicle import Vehicle
 
 __all__ = [
     "CLAIMS",
@@ -97,7 +97,7 @@ CLAIMS = {
     "m_block_diagonal": ("M is block-diagonal: [m11], [m22], [m33]; the other inertial "
                          "submatrices have only zero members", "text after eq. (10)"),
     "m_diagonal": ("M is diagonal (each coordinate at its body's centre of gravity)",
-                   "not printed; SPEC.md section 5"),
+                   "not printed; CONTRACT.md section 5"),
     "m_like_c": ("M [n+p+m, n+p+m], formed in the manner of C: the same submatrix sizes",
                  "text after eq. (10)"),
     "b_like_c": ("B develops in the manner of C: B = C with dampers in place of springs "
@@ -136,7 +136,7 @@ def generic_vehicle(axles: int, added: int, *, kind: str = "one_point", unsprung
 
     Built with :meth:`Vehicle.from_dict`; its numbers only set the signs (front
     axles at x = a_j > 0, rear ones at x = -a_j) and that no damper is 0, so
-    in symbolic mode every parameter is a symbol of SPEC.md section 6.
+    in symbolic mode every parameter is a symbol of CONTRACT.md section 6.
 
     Parameters
     ----------
@@ -257,7 +257,7 @@ def _sym(name: str):
 
 
 def element_symbols(vehicle: Vehicle, kind: str, index: int) -> frozenset:
-    """The SPEC.md section 6 symbols of axle number `index` or added mass `index`."""
+    """The CONTRACT.md section 6 symbols of axle number `index` or added mass `index`."""
     if kind == "axle":
         names = [f"{p}{index}" for p in ("a", "b", "c", "k", "cg", "kg", "mu")]
     else:
@@ -591,7 +591,7 @@ class InductionReport:
                 f"{st.get('model', '')} model")
 
     def _step_text(self, s: Step, width: int) -> list[str]:
-        from .formats import matrix_text
+        from ..io.formats import matrix_text
 
         v = s.vehicle
         head = f"step {s.index}: {s.label} (n = {v.n}, p = {v.p}, m = {v.m}; C {len(v.dof)} x " \
@@ -642,7 +642,7 @@ class InductionReport:
         return lines
 
     def to_markdown(self) -> str:
-        from .explain import latex_expr
+        from ..io.formats import latex_expr
 
         out = [f"# {self._title()}", "", "Status: " + _STATUS_LEGEND + ".", ""]
         for s in self.steps:
@@ -678,14 +678,14 @@ class InductionReport:
         return "\n".join(out) + "\n"
 
     def to_latex(self) -> str:
-        from .explain import _tex_text, latex_expr
+        from ..io.formats import latex_expr, latex_text
 
         out = [f"% ridecomfort induction: {self._title()}"]
         for s in self.steps:
             v = s.vehicle
-            out.append(f"\\paragraph{{Step {s.index}: {_tex_text(s.label)}.}}")
+            out.append(f"\\paragraph{{Step {s.index}: {latex_text(s.label)}.}}")
             out.append(f"$n = {v.n}$, $p = {v.p}$, $m = {v.m}$."
-                       + (f" Adds {_tex_text(s.added)}." if s.added else ""))
+                       + (f" Adds {latex_text(s.added)}." if s.added else ""))
             chs = [c for c in s.changes if c.matrix in ("M", "C")]
             if chs:
                 out.append("\\begin{align*}")
@@ -693,16 +693,16 @@ class InductionReport:
                 for c in chs:
                     op = {"new": "=", "gains": "\\mathrel{+}=", "loses": "\\mathrel{-}="}[c.kind]
                     value = c.old if c.kind == "loses" else c.delta
-                    rows.append(f"{c.matrix}_{{\\texttt{{{_tex_text(c.row)}}},"
-                                f"\\texttt{{{_tex_text(c.col)}}}}} &{op} {latex_expr(value)}")
+                    rows.append(f"{c.matrix}_{{\\texttt{{{latex_text(c.row)}}},"
+                                f"\\texttt{{{latex_text(c.col)}}}}} &{op} {latex_expr(value)}")
                 out.append(" \\\\\n".join(rows))
                 out.append("\\end{align*}")
             out.append("\\begin{itemize}")
             for c in s.claims:
-                out.append(f"  \\item \\textbf{{{c.status}}} {_tex_text(c.statement)} "
-                           f"({_tex_text(c.source)}): {_tex_text(c.evidence)}")
+                out.append(f"  \\item \\textbf{{{c.status}}} {latex_text(c.statement)} "
+                           f"({latex_text(c.source)}): {latex_text(c.evidence)}")
             out.append("\\end{itemize}")
-        out.append(f"\\noindent {_tex_text(self.summary())}.")
+        out.append(f"\\noindent {latex_text(self.summary())}.")
         return "\n".join(out) + "\n"
 
 
@@ -960,7 +960,7 @@ class _Checker:
                            f" ({len(subs)} symbols) equals B entry by entry; Kh likewise Bh")
 
     def claim_formal_derived(self) -> ClaimResult:
-        from .crosscheck import compare
+        from ..derive.crosscheck import compare
 
         report = compare(self.f, self.d)
         if report.agree:
@@ -1070,8 +1070,8 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
     InputError
         A range or an option out of bounds.
     """
-    from .assembly import assemble
-    from .energy import derive_system
+    from ..derive.assembly import assemble
+    from ..derive.energy import derive_system
 
     lo_a, hi_a = axles
     lo_m, hi_m = added

@@ -1,4 +1,4 @@
-"""Natural frequencies, mode shapes and damping (SPEC.md section 7).
+"""Natural frequencies, mode shapes and damping (CONTRACT.md section 7).
 
 Undamped modes solve the symmetric generalized eigenproblem
 
@@ -15,7 +15,7 @@ the values the same formulas give for a single-DOF oscillator
 
 Each mode is named by its dominant coordinate: the one with the largest
 kinetic-energy share ``M_ii |v_i|^2 / sum_k M_kk |v_k|^2``.  The vehicle's M
-is diagonal (SPEC.md section 5: T has no cross terms), so these are exactly
+is diagonal (CONTRACT.md section 5: T has no cross terms), so these are exactly
 the shares of the mode's kinetic energy; for a general M only its diagonal is
 used, which keeps every share in [0, 1] with sum 1.
 
@@ -31,9 +31,9 @@ from typing import Any
 
 import numpy as np
 
-from .exceptions import InputError
+from ..exceptions import InputError
+from ..model.system import LinearSystem
 from .statespace import state_form
-from .system import LinearSystem
 
 __all__ = ["ModalResult", "modes", "energy_shares"]
 

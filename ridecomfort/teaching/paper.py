@@ -8,7 +8,7 @@ the whole C of the 4-wheel reduced model; eq. (6), ``[c11]``, ``[c21]``,
 submatrix sizes.  They are transcribed as printed in
 ``ridecomfort/data/paper-printed.json`` (shipped with the package), with the
 vehicle each matches, and :func:`check_paper` compares every printed entry
-with :func:`ridecomfort.energy.derive_system` of that vehicle, exactly:
+with :func:`ridecomfort.derive.energy.derive_system` of that vehicle, exactly:
 
 ``agrees``
     the printed entry equals the derived one (the difference expands to 0);
@@ -37,8 +37,8 @@ from dataclasses import dataclass
 from importlib import resources
 from typing import Any
 
-from .exceptions import InputError
-from .vehicle import Vehicle
+from ..exceptions import InputError
+from ..model.vehicle import Vehicle
 
 __all__ = ["PrintedEntry", "PrintedMatrix", "SizeEntry", "PaperReport", "load_printed",
            "paper_vehicle", "check_paper", "DATA_FILE", "reading"]
@@ -358,7 +358,7 @@ def _validate(data: Any) -> list[str]:
 
 def paper_vehicle(key: str, data: dict[str, Any]) -> Vehicle:
     """The vehicle the data file calls `key`: a built-in example, with keys replaced."""
-    from .examples import example_names, load_example
+    from ..examples import example_names, load_example
 
     spec = data["vehicles"].get(key)
     if spec is None:
@@ -374,7 +374,7 @@ def paper_vehicle(key: str, data: dict[str, Any]) -> Vehicle:
 
 def _parse(text: str, allowed, where: str):
     """(expression or None, partial): None for '...'; a trailing '+ ...' marks a part."""
-    from .formula import parse_formula
+    from ..io.formula import parse_formula
 
     if not isinstance(text, str):
         raise InputError(f"{where}: expected a string, got {text!r}")
@@ -460,7 +460,7 @@ def reading(printed, derived, *, partial: bool = False) -> str:
 def _compare_matrix(spec: dict[str, Any], data: dict, cache: dict) -> PrintedMatrix:
     import sympy
 
-    from .energy import derive_system
+    from ..derive.energy import derive_system
     from .explain import symbol_table
 
     key = spec["vehicle"]
@@ -512,7 +512,7 @@ def _compare_matrix(spec: dict[str, Any], data: dict, cache: dict) -> PrintedMat
 
 
 def _compare_sizes(spec: dict[str, Any], data: dict, cache: dict) -> tuple[SizeEntry, ...]:
-    from .energy import derive_system
+    from ..derive.energy import derive_system
 
     key = spec["vehicle"]
     if key not in cache:

@@ -13,15 +13,15 @@ matrix::
       "Kh": [...], "Bh": [...]                              # n_dof rows, n_inputs columns
     }
 
-of ``M q'' + B q' + C q = Kh h + Bh h'`` (SPEC-1).  A matrix is a list of
+of ``M q'' + B q' + C q = Kh h + Bh h'`` (C-1).  A matrix is a list of
 rows; an entry is a number or a formula string in the restricted grammar of
-:mod:`ridecomfort.formula` (``"2*(c1*a1 - c2*a2)"``, names of SPEC.md
+:mod:`ridecomfort.io.formula` (``"2*(c1*a1 - c2*a2)"``, names of CONTRACT.md
 section 6).  An entry that the source does not give (a printed ``...``) is
 written ``"..."`` (or ``null`` in JSON): it is *missing*, not zero.
 
 ``dof`` names the rows (and the columns of M, B, C) in the file's order;
 :func:`align` reorders the matrices to a vehicle's order with it.  Without
-``dof`` the rows are taken to be in the vehicle's own order (SPEC.md section 4).
+``dof`` the rows are taken to be in the vehicle's own order (CONTRACT.md section 4).
 
 Every matrix is returned as a :class:`sympy.ImmutableMatrix`, also when all
 its entries are numbers: numbers are kept exact (``0.1`` is 1/10, as in a
@@ -45,7 +45,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from .exceptions import FormulaError, InputError
+from ..exceptions import FormulaError, InputError
 
 __all__ = [
     "MatrixFile",
@@ -57,7 +57,7 @@ __all__ = [
     "MISSING",
 ]
 
-#: The matrices a file may hold, in SPEC-1 order.
+#: The matrices a file may hold, in C-1 order.
 MATRIX_KEYS = ("M", "B", "C", "Kh", "Bh")
 _SQUARE = ("M", "B", "C")
 _TEXT_KEYS = ("source", "note")
@@ -109,7 +109,7 @@ class MatrixFile:
 
     @property
     def given(self) -> tuple[str, ...]:
-        """Names of the matrices the file holds, in SPEC-1 order."""
+        """Names of the matrices the file holds, in C-1 order."""
         return tuple(k for k in MATRIX_KEYS if getattr(self, k) is not None)
 
     @property
@@ -242,7 +242,7 @@ def loads_matrices(
     format : {"json", "toml", "auto"}
         ``"auto"`` tries JSON, then TOML.
     symbols, allowed_names
-        Passed to :func:`~ridecomfort.formula.parse_formula` for every entry.
+        Passed to :func:`~ridecomfort.io.formula.parse_formula` for every entry.
     source_name : str
         Named in syntax errors.
     """
@@ -519,7 +519,7 @@ def align(
     Entry ``(i, j)`` of the result is the file's entry for DOF ``dof[i]``
     (row) and ``dof[j]`` (column of M, B, C) or input ``inputs[j]`` (column of
     Kh, Bh), so the result compares entry by entry with a
-    :class:`~ridecomfort.system.LinearSystem` of that vehicle.
+    :class:`~ridecomfort.model.system.LinearSystem` of that vehicle.
 
     Parameters
     ----------

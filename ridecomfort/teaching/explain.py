@@ -5,23 +5,25 @@ into three blocks (1: the n added-mass DOF, 2: the p body DOF, 3: the m wheel
 DOF), so each matrix is a 3 x 3 grid of submatrices ``[c11] ... [c33]`` with
 the paper's sizes ``[c11] = [n, n]``, ``[c12] = [n, p]``, ... and
 ``C [n+p+m, n+p+m]``.  :func:`explain` says which element gives which rows,
-shows each non-zero submatrix of M, B and C symbolically (SPEC.md section 6
+shows each non-zero submatrix of M, B and C symbolically (CONTRACT.md section 6
 symbols), and traces every member back to an element of the vehicle.
 
-Provenance is read from the symbols alone.  Each energy term of SPEC.md
+Provenance is read from the symbols alone.  Each energy term of CONTRACT.md
 section 5 belongs to one element (a suspension spring, a tire, a seat spring,
 a mount, a mass), so every term of an expanded matrix entry holds exactly one
 *rate* symbol (a stiffness, a damping or an inertia) and any number of
 *geometry* symbols (positions, half tracks, offsets).  The rate symbol names
 the element: ``cc2*eY2`` comes from the spring ``cc2`` of added mass 2, at the
 lever ``eY2``.  The symbol table is built from
-:func:`ridecomfort.parameters.parameters`, element by element, so it knows
+:func:`ridecomfort.derive.parameters.parameters`, element by element, so it knows
 the vehicle's own names ("driver seat").
 
 Display: :class:`Explanation` renders as text, Markdown and LaTeX, and in
 Jupyter as HTML (``_repr_html_``) or LaTeX (``_repr_latex_``).
-:func:`system_html` and :func:`system_latex_display` do the same for a
-:class:`~ridecomfort.system.LinearSystem`.
+The renderers of a whole :class:`~ridecomfort.model.system.LinearSystem`
+(:func:`~ridecomfort.io.formats.system_html`,
+:func:`~ridecomfort.io.formats.system_latex_display`) are in
+:mod:`ridecomfort.io.formats`.
 """
 
 from __future__ import annotations
@@ -32,8 +34,9 @@ import textwrap
 from dataclasses import dataclass
 from typing import Any
 
-from .system import LinearSystem
-from .vehicle import Vehicle
+from ..io.formats import html_matrix, latex_bmatrix, latex_expr, latex_name, latex_text
+from ..model.system import LinearSystem
+from ..model.vehicle import Vehicle
 
 __all__ = [
     "SymbolRole",
@@ -45,10 +48,6 @@ __all__ = [
     "symbol_table",
     "attribute",
     "explain",
-    "latex_name",
-    "latex_expr",
-    "system_html",
-    "system_latex_display",
 ]
 
 #: Kinds of symbol: a rate names the element a term comes from.
@@ -61,7 +60,7 @@ _WIDTH = 100
 
 @dataclass(frozen=True)
 class SymbolRole:
-    """What one symbol of SPEC.md section 6 stands for in a vehicle.
+    """What one symbol of CONTRACT.md section 6 stands for in a vehicle.
 
     Attributes
     ----------
@@ -184,7 +183,7 @@ def _ordinal(k: int) -> str:
 
 
 def symbol_table(vehicle: Vehicle) -> dict:
-    """Every symbol of the vehicle (SPEC.md section 6) with its element and role.
+    """Every symbol of the vehicle (CONTRACT.md section 6) with its element and role.
 
     Parameters
     ----------
@@ -195,7 +194,7 @@ def symbol_table(vehicle: Vehicle) -> dict:
     dict of sympy.Symbol to SymbolRole
         In the order body, axles as listed, added masses (each followed by its mounts).
     """
-    from .parameters import parameters
+    from ..derive.parameters import parameters
 
     P = parameters(vehicle, symbolic=True)
     out: dict = {}
@@ -435,18 +434,18 @@ class Explanation:
         return lines
 
     def symbol_lines(self) -> list[str]:
-        """Each element with its symbols (SPEC.md section 6)."""
+        """Each element with its symbols (CONTRACT.md section 6)."""
         by_element: dict[str, list[str]] = {}
         for r in self.symbols.values():
             note = f" ({r.note})" if r.note else ""
             by_element.setdefault(r.element, []).append(f"{r.symbol} {r.role}{note}")
-        lines = ["Symbols (SPEC.md section 6), element by element:"]
+        lines = ["Symbols (CONTRACT.md section 6), element by element:"]
         for el, items in by_element.items():
             lines += _wrap_items(f"{el}: ", items, ", ", "  ", "      ")
         return lines
 
     def submatrix_lines(self, s: Submatrix) -> list[str]:
-        from .formats import entry_text, matrix_text
+        from ..io.formats import entry_text, matrix_text
 
         rows, cols = s.shape
         head = f"[{s.name}] {rows} x {cols}, rows {_span(s.rows)}, columns {_span(s.cols)}"
@@ -518,7 +517,7 @@ class Explanation:
                 state = "empty" if not (r and c) else ("" if f"c{i}{j}" in nonzero else "zero")
                 cells.append(f"$[c_{{{i}{j}}}]$ {r} × {c}" + (f" ({state})" if state else ""))
             out.append(f"| **{_SIZE_LETTER[i]} = {sizes[i]}** | " + " | ".join(cells) + " |")
-        out += ["", "## Symbols (SPEC.md section 6)", ""]
+        out += ["", "## Symbols (CONTRACT.md section 6)", ""]
         by_element: dict[str, list[str]] = {}
         for r in self.symbols.values():
             by_element.setdefault(r.element, []).append(f"${latex_name(r.symbol)}$ {r.role}")
@@ -535,7 +534,7 @@ class Explanation:
                     out.append(f"$[{_block_tex(s.name)}] = [{_block_tex(s.transpose_of)}]^T$")
                     continue
                 out += [f"Rows {_md_names(s.rows)}; columns {_md_names(s.cols)}.", "",
-                        "$$", f"[{_block_tex(s.name)}] = {_bmatrix(s.value)}", "$$", "",
+                        "$$", f"[{_block_tex(s.name)}] = {latex_bmatrix(s.value)}", "$$", "",
                         "Members by element:", ""]
                 for source, items in self.by_element(s):
                     out.append(f"- {source}: " + "; ".join(
@@ -552,8 +551,8 @@ class Explanation:
                f"coordinates; $C\\,[n+p+m, n+p+m] = [{self.n_dof}, {self.n_dof}]$.",
                "\\begin{itemize}"]
         for c in self.coordinates:
-            out.append(f"  \\item \\texttt{{{_tex_text(c.name)}}} (block {c.block}): "
-                       f"{_tex_text(c.source)}")
+            out.append(f"  \\item \\texttt{{{latex_text(c.name)}}} (block {c.block}): "
+                       f"{latex_text(c.source)}")
         out.append("\\end{itemize}")
         for mat in ("M", "B", "C"):
             subs = [s for s in self.shown() if s.matrix == mat]
@@ -565,24 +564,24 @@ class Explanation:
                     out.append(f"\\[ [{_block_tex(s.name)}] = [{_block_tex(s.transpose_of)}]^T "
                                "\\]")
                     continue
-                out.append(f"\\[\n[{_block_tex(s.name)}] = {_bmatrix(s.value)}\n\\]")
+                out.append(f"\\[\n[{_block_tex(s.name)}] = {latex_bmatrix(s.value)}\n\\]")
                 out.append("\\begin{itemize}")
                 for source, items in self.by_element(s):
-                    out.append(f"  \\item {_tex_text(source)}: " + "; ".join(
-                        f"\\texttt{{({_tex_text(e.row)}, {_tex_text(e.col)})}} "
+                    out.append(f"  \\item {latex_text(source)}: " + "; ".join(
+                        f"\\texttt{{({latex_text(e.row)}, {latex_text(e.col)})}} "
                         f"${latex_expr(t)}$" for e, t in items))
                 out.append("\\end{itemize}")
         return "\n".join(out) + "\n"
 
     # -- Jupyter ------------------------------------------------------------------
     def _repr_latex_(self) -> str:
-        parts = [f"\\text{{{_tex_text(self.name)}: }} n = {self.n},\\ p = {self.p},\\ "
+        parts = [f"\\text{{{latex_text(self.name)}: }} n = {self.n},\\ p = {self.p},\\ "
                  f"m = {self.m}"]
         for s in self.shown():
             if self._as_transpose(s):
                 parts.append(f"[{_block_tex(s.name)}] = [{_block_tex(s.transpose_of)}]^T")
             else:
-                parts.append(f"[{_block_tex(s.name)}] = {_bmatrix(s.value)}")
+                parts.append(f"[{_block_tex(s.name)}] = {latex_bmatrix(s.value)}")
         return "$$\\begin{gathered}\n" + " \\\\\n".join(parts) + "\n\\end{gathered}$$"
 
     def _repr_html_(self) -> str:
@@ -600,7 +599,7 @@ class Explanation:
             if self._as_transpose(s):
                 out.append(f"<p>= [{esc(s.transpose_of)}]<sup>T</sup></p>")
                 continue
-            out.append(_html_matrix(s.value, s.rows, s.cols))
+            out.append(html_matrix(s.value, s.rows, s.cols))
             out.append("<ul>")
             for source, items in self.by_element(s):
                 out.append(f"<li>{esc(source)}: " + "; ".join(
@@ -634,14 +633,14 @@ def explain(vehicle: Vehicle, *, method: str = "formal",
     """
     import sympy
 
-    from .exceptions import InputError
+    from ..exceptions import InputError
 
     if method == "formal":
-        from .assembly import assemble
+        from ..derive.assembly import assemble
 
         system = assemble(vehicle, symbolic=True)
     elif method == "lagrange":
-        from .energy import derive_system
+        from ..derive.energy import derive_system
 
         system = derive_system(vehicle, symbolic=True)
     else:
@@ -684,54 +683,8 @@ def explain(vehicle: Vehicle, *, method: str = "formal",
 
 # -- LaTeX and HTML helpers -------------------------------------------------------------
 
-_LATEX_PATTERNS = (
-    (re.compile(r"^(cc|bc|dx|dy)(\d+)_(\d+)$"), lambda g: f"{g[1]}_{{{g[2]},{g[3]}}}"),
-    (re.compile(r"^cg(\d+)$"), lambda g: f"c_{{g{g[1]}}}"),
-    (re.compile(r"^kg(\d+)$"), lambda g: f"k_{{g{g[1]}}}"),
-    (re.compile(r"^mu(\d+)$"), lambda g: f"m_{{u{g[1]}}}"),
-    (re.compile(r"^e([XY])(\d+)$"), lambda g: f"e_{{{g[1]}{g[2]}}}"),
-    (re.compile(r"^I(xa|ya)(\d+)$"), lambda g: f"I_{{{g[1]}{g[2]}}}"),
-    (re.compile(r"^I([xy])$"), lambda g: f"I_{{{g[1]}}}"),
-    (re.compile(r"^(cc|bc|[abckm])(\d+)$"), lambda g: f"{g[1]}_{{{g[2]}}}"),
-)
-
-
-def latex_name(symbol: Any) -> str:
-    """The paper's way of writing a symbol: ``eY1`` -> ``e_{Y1}``, ``cg2`` -> ``c_{g2}``."""
-    name = str(symbol)
-    for pattern, build in _LATEX_PATTERNS:
-        g = pattern.match(name)
-        if g:
-            return build(g)
-    return name
-
-
-def latex_expr(value: Any) -> str:
-    """LaTeX of an entry, with the symbols written as in the paper."""
-    import sympy
-
-    if not isinstance(value, sympy.Basic):
-        value = sympy.sympify(value)
-    names = {s: latex_name(s) for s in value.free_symbols}
-    return sympy.latex(value, symbol_names=names)
-
-
-def _bmatrix(mat) -> str:
-    rows = [" & ".join(latex_expr(mat[i, j]) for j in range(mat.shape[1]))
-            for i in range(mat.shape[0])]
-    return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
-
-
 def _block_tex(name: str) -> str:
     return f"{name[0]}_{{{name[1:]}}}"
-
-
-def _tex_text(text: str) -> str:
-    out = text
-    for a, b in (("\\", "\\textbackslash{}"), ("_", "\\_"), ("&", "\\&"), ("%", "\\%"),
-                 ("#", "\\#"), ("ᵀ", "$^T$"), ("Σ", "$\\Sigma$")):
-        out = out.replace(a, b)
-    return out
 
 
 def _wrap_items(head: str, items: list[str], sep: str, indent: str, sub: str) -> list[str]:
@@ -768,69 +721,3 @@ def _md_names(names: tuple[str, ...]) -> str:
 def _span(names: tuple[str, ...]) -> str:
     return names[0] if len(names) == 1 else f"{names[0]} .. {names[-1]}"
 
-
-def _html_entry(value: Any) -> str:
-    import numpy as np
-
-    if isinstance(value, int | float | np.floating | np.integer):
-        v = float(value)
-        return "0" if v == 0 else f"{v:.6g}"
-    if value == 0:
-        return "0"
-    return f"\\({html.escape(latex_expr(value))}\\)"
-
-
-def _html_matrix(mat, rows, cols, row_breaks=(), col_breaks=()) -> str:
-    """An HTML table; a rule left of each column in `col_breaks`, above each row in `row_breaks`."""
-    esc = html.escape
-
-    def style(i: int | None, j: int | None) -> str:
-        rules = []
-        if j is not None and j in col_breaks:
-            rules.append("border-left: 2px solid")
-        if i is not None and i in row_breaks:
-            rules.append("border-top: 2px solid")
-        return f" style=\"{'; '.join(rules)}\"" if rules else ""
-
-    out = ["<table>", "<tr><th></th>" + "".join(
-        f"<th{style(None, j)}>{esc(c)}</th>" for j, c in enumerate(cols)) + "</tr>"]
-    for i, r in enumerate(rows):
-        cells = "".join(f"<td{style(i, j)}>{_html_entry(mat[i, j])}</td>"
-                        for j in range(len(cols)))
-        out.append(f"<tr><th{style(i, None)}>{esc(r)}</th>{cells}</tr>")
-    out.append("</table>")
-    return "\n".join(out)
-
-
-def system_html(system: LinearSystem) -> str:
-    """HTML tables of M, B, C, Kh, Bh with DOF names and the block rules n | p | m.
-
-    Symbolic entries are LaTeX in ``\\( ... \\)`` (typeset by Jupyter's MathJax).
-    """
-    breaks = tuple(b for b in (system.n, system.n + system.p) if 0 < b < system.n_dof)
-    titles = {**_MATRIX_TITLES, "Kh": "road-height input matrix Kh",
-              "Bh": "road-rate input matrix Bh"}
-    kind = "symbolic" if system.symbolic else "numeric"
-    out = [f"<p>{html.escape(system.method)} assembly, {kind}: n = {system.n}, p = {system.p}, "
-           f"m = {system.m} ({system.n_dof} &times; {system.n_dof})</p>"]
-    for name in ("M", "B", "C", "Kh", "Bh"):
-        square = name in ("M", "B", "C")
-        cols = system.dof if square else system.inputs
-        out.append(f"<h4>{html.escape(titles[name])}</h4>")
-        out.append(_html_matrix(system.matrix(name), system.dof, cols, breaks,
-                                breaks if square else ()))
-    return "\n".join(out)
-
-
-def system_latex_display(system: LinearSystem) -> str:
-    """M, B, C, Kh, Bh as one display-math string ``$$ ... $$`` for Jupyter."""
-    from .formats import matrix_latex
-
-    def mat_tex(mat) -> str:
-        return _bmatrix(mat) if system.symbolic else matrix_latex(mat)
-
-    q = ", ".join(f"\\text{{{_tex_text(d)}}}" for d in system.dof)
-    parts = [f"q = [{q}]^T,\\quad n = {system.n},\\ p = {system.p},\\ m = {system.m}"]
-    for name, tex in (("M", "M"), ("B", "B"), ("C", "C"), ("Kh", "K_h"), ("Bh", "B_h")):
-        parts.append(f"{tex} = {mat_tex(system.matrix(name))}")
-    return "$$\\begin{gathered}\n" + " \\\\\n".join(parts) + "\n\\end{gathered}$$"

@@ -8,9 +8,9 @@ sets at once by the paper's block rules (eqs. 4-10), written over a leading
 batch axis, and :meth:`~Topology.frequencies` gives the undamped natural
 frequencies from ``C v = w^2 M v`` for every set.
 
-The rules are those of :mod:`ridecomfort.assembly`, with a body point at
+The rules are those of :mod:`ridecomfort.derive.assembly`, with a body point at
 (x, y) entering through its row ``G(x, y) = [1, -y, x]`` (plane: ``[1, x]``),
-the gradient of ``w = z - y*roll + x*pitch`` (SPEC-2).  Over the wheels w,
+the gradient of ``w = z - y*roll + x*pitch`` (C-2).  Over the wheels w,
 the one-point masses i and the mounts k of the multi-point masses, with
 spring (or damper) rate c at body point (x, y)::
 
@@ -25,13 +25,13 @@ diagonal (eq. 10).  Road inputs: ``kh3 = diag(c_g)``, ``bh3 = diag(k_g)``
 with unsprung masses; in the reduced model the column of a wheel in
 ``kh2`` is ``c_Sigma G(x_w, y_w)^T`` and in ``bh2`` ``k_w G(x_w, y_w)^T``.
 
-Parameters are named by the symbols of SPEC.md section 6 (``"c1"``, ``"M"``,
+Parameters are named by the symbols of CONTRACT.md section 6 (``"c1"``, ``"M"``,
 ``"cc2_3"``, ``"eX1"``, ...), with their meaning there: ``c{j}`` is the
 wheel-rate spring (lever ratio applied; c_Sigma of eq. 1 in the reduced
 model), ``a{j}`` the axle's distance from the CG (its sign is the
 topology's).  A damper that is 0 in the vehicle is no parameter.  This
-module shares nothing with :mod:`ridecomfort.energy`; it is tested against
-:func:`ridecomfort.assembly.assemble` and :func:`scipy.linalg.eigh`.
+module shares nothing with :mod:`ridecomfort.derive.energy`; it is tested against
+:func:`ridecomfort.derive.assembly.assemble` and :func:`scipy.linalg.eigh`.
 """
 
 from __future__ import annotations
@@ -44,8 +44,8 @@ from typing import Any
 
 import numpy as np
 
-from .exceptions import InputError
-from .vehicle import Vehicle
+from ..exceptions import InputError
+from ..model.vehicle import Vehicle
 
 __all__ = ["BatchSystem", "Topology", "topology", "batch_assemble", "batch_frequencies"]
 
@@ -75,7 +75,7 @@ class BatchSystem:
     Kh : ndarray, shape (n_sets, n_dof, n_inputs), N/m
     Bh : ndarray, shape (n_sets, n_dof, n_inputs), N s/m
     dof, inputs : tuple of str
-        SPEC.md section 4 order.
+        CONTRACT.md section 4 order.
     """
 
     M: np.ndarray
@@ -157,7 +157,7 @@ class Topology:
     n, p, m : int
         Block sizes (added masses, body, wheels; paper eq. 4).
     names : tuple of str
-        The parameters of a set, SPEC.md section 6 symbols.
+        The parameters of a set, CONTRACT.md section 6 symbols.
     defaults : dict of str to float
         The vehicle's own value of each parameter (used for names a batch omits).
     roles : dict of str to str
@@ -353,7 +353,7 @@ class Topology:
                     workers: int | None = None) -> np.ndarray:
         """Undamped natural frequencies of every parameter set, Hz, ascending.
 
-        Solves ``C v = w^2 M v`` (SPEC.md section 7) as the standard symmetric
+        Solves ``C v = w^2 M v`` (CONTRACT.md section 7) as the standard symmetric
         problem ``(D C D) u = w^2 u`` with ``D = M^(-1/2)`` (M is diagonal,
         paper eq. 10), by :func:`numpy.linalg.eigvalsh` over the batch.
 
@@ -486,7 +486,7 @@ def batch_assemble(vehicle: Vehicle, values: Mapping[str, Any] | None = None) ->
     ----------
     vehicle : Vehicle
     values : mapping of str to float or 1-D array_like, optional
-        SPEC.md section 6 names to values (one per set); omitted names keep
+        CONTRACT.md section 6 names to values (one per set); omitted names keep
         the vehicle's value.
 
     Returns

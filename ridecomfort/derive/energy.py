@@ -1,14 +1,14 @@
-"""The vehicle's energies T, Pi, R (SPEC.md section 5) and the equations they give.
+"""The vehicle's energies T, Pi, R (CONTRACT.md section 5) and the equations they give.
 
 This is the energy side of the cross-check: it shares only the vehicle
-description (:mod:`ridecomfort.vehicle`, :mod:`ridecomfort.parameters`) with
+description (:mod:`ridecomfort.model.vehicle`, :mod:`ridecomfort.derive.parameters`) with
 the formal block assembly, and writes no matrix entry itself.  The energies
 are written straight from the physics and handed to :func:`lagrange.derive`,
 which applies Lagrange's equation
 
     d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0
 
-A body point at (x, y) moves by ``w(x, y) = z - y*roll + x*pitch`` (SPEC-2;
+A body point at (x, y) moves by ``w(x, y) = z - y*roll + x*pitch`` (C-2;
 plane model ``z + x*pitch``), an added multi-point mass i by
 ``w_i(dx, dy) = z_i - dy*roll_i + dx*pitch_i``.  With these:
 
@@ -20,7 +20,7 @@ plane model ``z + x*pitch``), an added multi-point mass i by
   R = 1/2 k (zw' - w')^2 + 1/2 kg (zw' - h')^2
 - wheel, reduced model (paper eq. 1, c = c_Sigma): Pi = 1/2 c (w - h)^2, R = 1/2 k (w' - h')^2
 
-Parameters are those of :func:`ridecomfort.parameters.parameters` (lever
+Parameters are those of :func:`ridecomfort.derive.parameters.parameters` (lever
 ratios and eq. (1) already applied); zero dampers are left out.
 """
 
@@ -29,9 +29,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..model.system import LinearSystem
+from ..model.vehicle import Vehicle
 from .parameters import parameters
-from .system import LinearSystem
-from .vehicle import Vehicle
 
 __all__ = ["Energies", "energies", "derive_system", "equations"]
 
@@ -49,7 +49,7 @@ class Energies:
     R : sympy expression, W
         Rayleigh dissipation function (half the dissipated power), in ``qdot`` and ``hdot``.
     q, qdot : tuple of sympy.Symbol
-        Coordinates named as the vehicle's DOF (``body.z``, ...), SPEC.md section 4
+        Coordinates named as the vehicle's DOF (``body.z``, ...), CONTRACT.md section 4
         order, and their rates (``body.z'``, ...).
     h, hdot : tuple of sympy.Symbol
         Road heights under the wheels (``h1L``, ...) and their rates (``h1L'``, ...).
@@ -68,13 +68,13 @@ class Energies:
 
 
 def energies(vehicle: Vehicle, *, symbolic: bool = False) -> Energies:
-    """T, Pi and R of a vehicle, written from SPEC.md section 5.
+    """T, Pi and R of a vehicle, written from CONTRACT.md section 5.
 
     Parameters
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Write the parameters as the symbols of SPEC.md section 6 (default
+        Write the parameters as the symbols of CONTRACT.md section 6 (default
         False: numbers, SI units).
 
     Returns
@@ -162,13 +162,13 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Entries in the symbols of SPEC.md section 6 (sympy ImmutableMatrix)
+        Entries in the symbols of CONTRACT.md section 6 (sympy ImmutableMatrix)
         instead of numbers (float ndarray, SI units).  Default False.
 
     Returns
     -------
     LinearSystem
-        ``method="lagrange"``, DOF and inputs in SPEC.md section 4 order;
+        ``method="lagrange"``, DOF and inputs in CONTRACT.md section 4 order;
         ``values`` maps each symbol to the vehicle's number (symbolic only).
     """
     import numpy as np
@@ -197,7 +197,7 @@ def equations(vehicle: Vehicle, *, symbolic: bool = True) -> tuple:
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Coefficients in the symbols of SPEC.md section 6 (default True) or numbers.
+        Coefficients in the symbols of CONTRACT.md section 6 (default True) or numbers.
 
     Returns
     -------

@@ -1,7 +1,7 @@
 """Frequency response, wheelbase filter and response PSD to a random road.
 
 For a harmonic road input ``h = h0 exp(i w t)`` the steady state of
-``M q'' + B q' + C q = Kh h + Bh h'`` (SPEC-1) is ``q = H(w) h0 exp(i w t)``
+``M q'' + B q' + C q = Kh h + Bh h'`` (C-1) is ``q = H(w) h0 exp(i w t)``
 with
 
     H(w) = (C - w^2 M + i w B)^-1 (Kh + i w Bh)           (per road input)
@@ -12,7 +12,7 @@ displacement, velocity, acceleration or a derived channel) has
     H_y(w) = (Cq + i w Cv - w^2 Ca) H(w) + Dh + i w Dhd.
 
 A vehicle at speed v on one road profile per track: the wheel on axle j
-sees the profile delayed by ``tau_j = (x_front - x_j) / v`` (SPEC.md section 8),
+sees the profile delayed by ``tau_j = (x_front - x_j) / v`` (CONTRACT.md section 8),
 so the input vector is ``h(w) = P(w) r(w)`` with ``P[k, t] = exp(-i w tau_k)``
 when wheel k runs on track t (the wheelbase filter), and the response to the
 tracks is ``H_y P``.
@@ -38,12 +38,12 @@ from typing import Any
 
 import numpy as np
 
-from .exceptions import InputError
+from ..exceptions import InputError
+from ..model.system import LinearSystem
+from ..model.validate import positive
+from ..model.vehicle import Vehicle
 from .fit import vehicle_of
 from .statespace import output_map
-from .system import LinearSystem
-from .validate import positive
-from .vehicle import Vehicle
 
 __all__ = [
     "FrequencyResponse",
@@ -186,8 +186,8 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
     system : LinearSystem
     freqs_hz : array_like, shape (n_freq,), Hz
     outputs : str, channel or sequence
-        As :func:`ridecomfort.statespace.output_map`: channel names of
-        :mod:`ridecomfort.channels` (``"body.z"``, ``"body.z:acc"``,
+        As :func:`ridecomfort.dynamics.statespace.output_map`: channel names of
+        :mod:`ridecomfort.dynamics.channels` (``"body.z"``, ``"body.z:acc"``,
         ``"w1L:travel"``, ``"body@x=1.2,y=0.4:acc"``, ...), the groups
         ``"displacement"`` (every DOF, the default), ``"velocity"``,
         ``"acceleration"``, or channel objects with ``Cq, Cv, Ca, Dh, Dhd``.
@@ -248,12 +248,12 @@ def wheelbase_filter(vehicle, freqs_hz: Any, *, speed: float, tracks: str = "bot
     -------
     P : ndarray, shape (n_freq, n_inputs, n_tracks), complex
         ``P[f, k, t] = g_kt exp(-i w tau_k)``, ``tau_k = (x_f - x_k) / v`` s
-        (SPEC.md section 8, :func:`ridecomfort.road.wheel_offsets`), ``g_kt``
+        (CONTRACT.md section 8, :func:`ridecomfort.road.wheel_offsets`), ``g_kt``
         1 when input k is on track t, 1/2 for a plane-model wheel, else 0.
     track_names : tuple of str
         ``("road",)``, ``("left",)``, ``("right",)`` or ``("left", "right")``.
     """
-    from .road import wheel_offsets, wheel_tracks
+    from ..road import wheel_offsets, wheel_tracks
 
     v = positive("speed", speed, unit="m/s")
     f = _frequencies(freqs_hz)
@@ -301,7 +301,7 @@ def road_frequency_response(system: LinearSystem, freqs_hz: Any, *, speed: float
         v > 0.
     vehicle : Vehicle, optional
         The vehicle the system describes: axle positions (wheelbase delay
-        ``tau_j = (x_front - x_j) / v``, SPEC.md section 8), wheel sides
+        ``tau_j = (x_front - x_j) / v``, CONTRACT.md section 8), wheel sides
         (tracks) and wheel positions for the channels.  Default:
         ``system.vehicle``, the description the system was built from.
     outputs : as :func:`frequency_response`
@@ -317,7 +317,7 @@ def road_frequency_response(system: LinearSystem, freqs_hz: Any, *, speed: float
     ------
     InputError
         No `vehicle` and no ``system.vehicle``; a vehicle the system does not
-        fit (road inputs, number of coordinates: :func:`ridecomfort.fit.vehicle_of`);
+        fit (road inputs, number of coordinates: :func:`ridecomfort.dynamics.fit.vehicle_of`);
         a Vehicle given as `freqs_hz` (the vehicle is the keyword ``vehicle=``);
         a speed that is not a finite number > 0; bad frequencies or tracks.
     """
@@ -379,12 +379,12 @@ class _Iso8608:
     track_width: float
 
     def psd(self, n):
-        from .road import iso8608_psd
+        from ..road import iso8608_psd
 
         return iso8608_psd(n, self.road_class)
 
     def coherence(self, n):
-        from .road import isotropic_coherence
+        from ..road import isotropic_coherence
 
         n = np.asarray(n, dtype=float)
         if self.tracks == "identical":
@@ -497,8 +497,8 @@ def iso8608_response(system: LinearSystem, freqs_hz: Any, *, speed: float, road_
         As :func:`road_psd_response`; also an unknown class or tracks, a
         track width that is not a finite number > 0 m.
     """
-    from .road import TRACK_MODES as ROAD_TRACKS
-    from .road import iso8608_psd
+    from ..road import TRACK_MODES as ROAD_TRACKS
+    from ..road import iso8608_psd
 
     _road_frequencies(freqs_hz)
     vehicle = vehicle_of(system, vehicle, where="iso8608_response")

@@ -1,8 +1,8 @@
-"""The paper's state form ``y' + L y = Y`` (paper eq. 3, SPEC.md section 7).
+"""The paper's state form ``y' + L y = Y`` (paper eq. 3, CONTRACT.md section 7).
 
 With the state ``y = [q'; q]`` the second-order equations
 
-    M q'' + B q' + C q = F(t),    F = Kh h + Bh h'                 (SPEC-1)
+    M q'' + B q' + C q = F(t),    F = Kh h + Bh h'                 (C-1)
 
 become the first-order system
 
@@ -11,13 +11,13 @@ become the first-order system
 (``E`` the identity).  The road heights ``h`` and their rates ``h'`` enter
 as two separate inputs, ``Y = Gh h + Ghd h'`` with ``Gh = [M^-1 Kh; 0]`` and
 ``Ghd = [M^-1 Bh; 0]``: a profile fixes both, but a state-space user must
-supply both (``h' = v dh/ds``, SPEC.md section 8).
+supply both (``h' = v dh/ds``, CONTRACT.md section 8).
 
 :func:`to_statespace` gives the same system as :class:`scipy.signal.StateSpace`
 ``x' = A x + B u``, ``z = C x + D u`` with ``A = -L``, ``u = [h; h']`` and the
 outputs the caller chooses: DOF displacements (``"body.z"``), velocities
 (``"body.z:vel"``), accelerations (``"body.z:acc"``), any channel name of
-:mod:`ridecomfort.channels` (``"w1L:travel"``, ``"body@x=1.2,y=0.4:acc"``), or
+:mod:`ridecomfort.dynamics.channels` (``"w1L:travel"``, ``"body@x=1.2,y=0.4:acc"``), or
 any object with its linear-map attributes ``Cq, Cv, Ca, Dh, Dhd``.
 """
 
@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from .exceptions import InputError
-from .system import LinearSystem
+from ..exceptions import InputError
+from ..model.system import LinearSystem
 
 __all__ = ["StateForm", "state_form", "to_statespace", "output_map"]
 
@@ -157,20 +157,20 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     system : LinearSystem
         Numeric.
     outputs : str, channel, or sequence of them
-        Channel names of :mod:`ridecomfort.channels`: ``"body.z"``
+        Channel names of :mod:`ridecomfort.dynamics.channels`: ``"body.z"``
         (displacement, m or rad), ``"body.z:vel"``, ``"body.z:acc"``,
         ``"body@x=1.2,y=0.4:acc"``, ``"w1L:travel"``, ``"w1L:tire_force"``;
         the groups ``"displacement"``, ``"velocity"``, ``"acceleration"`` for
         every DOF; or a channel object with arrays ``Cq, Cv, Ca`` (shape
         (n_dof,) or (k, n_dof)) and ``Dh, Dhd`` (shape (n_inputs,) or
         (k, n_inputs)), optionally ``names`` (or ``name``) and ``units``, such
-        as a :class:`ridecomfort.channels.ChannelMatrices`.
+        as a :class:`ridecomfort.dynamics.channels.ChannelMatrices`.
     vehicle : Vehicle, optional
         Wheel positions for the wheel channels (else read from the matrices).
 
     Returns
     -------
-    ridecomfort.channels.ChannelMatrices
+    ridecomfort.dynamics.channels.ChannelMatrices
         All outputs stacked, in the order given.
     """
     from .channels import ChannelMatrices, channel_matrices

@@ -1,7 +1,7 @@
 """Time response of ``M q'' + B q' + C q = Kh h + Bh h'`` to a road at constant speed.
 
 The road heights under the wheels, h(t), come from :func:`ridecomfort.road.wheel_inputs`
-(wheelbase delay of SPEC.md section 8).  The equations are integrated in the
+(wheelbase delay of CONTRACT.md section 8).  The equations are integrated in the
 state ``x = [q; u]`` with ``u = q' - M^-1 Bh h``, which removes h' from the
 right-hand side (h need only be continuous):
 
@@ -34,7 +34,7 @@ that is ``x' = A x + E h``.  Methods:
 
 At every sample the response gives q, q' = u + M^-1 Bh h and
 q'' = M^-1 (Kh h + Bh h' - B q' - C q) = u' + M^-1 Bh h', with the exact
-h' = v dh/ds, and the chosen output channels (:mod:`ridecomfort.channels`).
+h' = v dh/ds, and the chosen output channels (:mod:`ridecomfort.dynamics.channels`).
 
 The vehicle starts at rest in static equilibrium on the road under its
 wheels at t = 0: ``q(0) = C^-1 Kh h(0)``, ``q'(0) = 0`` (q(0) = 0 for the
@@ -49,11 +49,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..exceptions import InputError
+from ..model.validate import positive
+from ..road import Road, wheel_inputs, wheel_offsets, wheel_tracks
 from .channels import channel_matrices, derived_channels, dof_channels
-from .exceptions import InputError
 from .fit import vehicle_of
-from .road import Road, wheel_inputs, wheel_offsets, wheel_tracks
-from .validate import positive
 
 __all__ = ["Response", "simulate", "METHODS", "time_grid"]
 
@@ -356,7 +356,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     method : {"exact", "rk45", "dop853"}, optional
         Module docstring.  Default ``"exact"``.
     channels : iterable of str, optional
-        Derived channels (:mod:`ridecomfort.channels`); default the travel
+        Derived channels (:mod:`ridecomfort.dynamics.channels`); default the travel
         and tire force of every wheel.
     rtol, atol : float, optional
         Tolerances of the Runge-Kutta methods; `atol` defaults to

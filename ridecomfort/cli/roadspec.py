@@ -1,0 +1,175 @@
+"""The ``--road`` mini-language: ``shape:name=value,...`` into a :class:`~ridecomfort.road.Road`."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from ..exceptions import InputError
+from ..model.validate import finite
+from ..road import (
+    ISO8608_CLASSES,
+    TRACK_MODES,
+    TRACKS,
+    Bump,
+    Pothole,
+    Profile,
+    Ramp,
+    Road,
+    Sine,
+    iso8608,
+    read_profile_csv,
+)
+
+__all__ = ["ROAD_SHAPES", "parse_road", "road_help"]
+
+# parameter kinds: "pos" number > 0, "num" any finite number, "nonneg" >= 0,
+# "int" whole number >= 0, "posint" >= 1, "class", "track", "tracks", "interp", "path"
+_P = tuple[str, Any]  # (kind, default); default _REQUIRED for required
+_REQUIRED = object()
+
+#: Shape -> {parameter: (kind, default)} for :func:`parse_road`.
+ROAD_SHAPES: Mapping[str, Mapping[str, _P]] = {
+    "bump": {"height": ("pos", _REQUIRED), "length": ("pos", _REQUIRED),
+             "start": ("num", 0.0), "track": ("track", "both")},
+    "pothole": {"depth": ("pos", _REQUIRED), "length": ("pos", _REQUIRED),
+                "start": ("num", 0.0), "track": ("track", "both")},
+    "sine": {"amplitude": ("pos", _REQUIRED), "wavelength": ("pos", _REQUIRED),
+             "start": ("num", 0.0), "track": ("track", "both")},
+    "ramp": {"height": ("num", _REQUIRED), "length": ("pos", _REQUIRED),
+             "start": ("num", 0.0), "track": ("track", "both")},
+    "iso8608": {"class": ("class", _REQUIRED), "seed": ("int", 0),
+                "tracks": ("tracks", "isotropic"), "track_width": ("pos", None),
+                "n_min": ("pos", 0.011), "n_max": ("pos", 2.83), "lines": ("posint", 2000),
+                "track": ("track", "both")},
+    "csv": {"file": ("path", _REQUIRED), "interp": ("interp", "linear"),
+            "track": ("track", "both")},
+    "flat": {},
+}
+
+_UNITS = {"height": "m", "depth": "m", "length": "m", "start": "m", "amplitude": "m",
+          "wavelength": "m", "track_width": "m", "n_min": "cycles/m", "n_max": "cycles/m"}
+
+
+def road_help() -> str:
+    """The accepted shapes and parameters, for ``--help``."""
+    lines = []
+    for shape, params in ROAD_SHAPES.items():
+        parts = []
+        for name, (_kind, default) in params.items():
+            unit = f" {_UNITS[name]}" if name in _UNITS else ""
+            if default is _REQUIRED:
+                parts.append(f"{name}{unit}")
+            elif default is None:
+                parts.append(f"[{name}{unit}]")
+            else:
+                parts.append(f"[{name}={default}]")
+        lines.append(f"  {shape}:{','.join(parts)}" if parts else f"  {shape}")
+    return "\n".join(lines)
+
+
+def _value(shape: str, name: str, kind: str, text: str) -> Any:
+    where = f"--road {shape}: {name}"
+    if kind in ("pos", "num", "nonneg"):
+        v = finite(f"{where}:", text)
+        if kind == "pos" and not v > 0:
+            raise InputError(f"{where}: must be > 0, got {text!r}")
+        if kind == "nonneg" and not v >= 0:
+            raise InputError(f"{where}: must be >= 0, got {text!r}")
+        return v
+    if kind in ("int", "posint"):
+        try:
+            v = int(text)
+        except ValueError:
+            raise InputError(f"{where}: must be a whole number, got {text!r}") from None
+        low = 1 if kind == "posint" else 0
+        if v < low:
+            raise InputError(f"{where}: must be >= {low}, got {text!r}")
+        return v
+    choices = {"class": tuple(ISO8608_CLASSES), "track": TRACKS, "tracks": TRACK_MODES,
+               "interp": ("linear", "cubic")}.get(kind)
+    if choices is not None:
+        v = text.upper() if kind == "class" else text.lower()
+        if v not in choices:
+            raise InputError(f"{where}: expected one of {', '.join(choices)}, got {text!r}")
+        return v
+    if not text:
+        raise InputError(f"{where}: must not be empty")
+    return text  # path
+
+
+def parse_road(spec: str, *, track_width: float | None = None) -> Road:
+    """A road from its command-line form, ``shape:name=value,name=value``.
+
+    ``bump:height=0.05,length=0.5,start=1.0,track=left``; ``track`` is
+    ``left``, ``right`` or ``both`` (default).  Shapes and their parameters:
+    :data:`ROAD_SHAPES` (also :func:`road_help`).  Values are numbers or
+    words, never evaluated.
+
+    Parameters
+    ----------
+    spec : str
+    track_width : float, m, optional
+        Default B of an ``iso8608`` road with isotropic tracks when the spec
+        does not give ``track_width`` (the caller's vehicle track; else 1.5).
+
+    Raises
+    ------
+    InputError
+        An unknown shape or parameter, a missing or bad value, listing what
+        is accepted.
+    """
+    text = str(spec).strip()
+    shape, _, rest = text.partition(":")
+    shape = shape.strip().lower()
+    if shape not in ROAD_SHAPES:
+        raise InputError(f"--road: unknown shape {shape!r}; expected one of "
+                         f"{', '.join(ROAD_SHAPES)}")
+    params = ROAD_SHAPES[shape]
+    given: dict[str, str] = {}
+    for item in (p for p in rest.split(",") if p.strip()) if rest.strip() else ():
+        name, eq, val = item.partition("=")
+        name = name.strip().lower()
+        if not eq:
+            raise InputError(f"--road {shape}: expected name=value, got {item.strip()!r}")
+        if name not in params:
+            accepted = ", ".join(params) or "no parameters"
+            raise InputError(f"--road {shape}: unknown parameter {name!r}; expected {accepted}")
+        if name in given:
+            raise InputError(f"--road {shape}: parameter {name!r} given twice")
+        given[name] = val.strip()
+    values: dict[str, Any] = {}
+    for name, (kind, default) in params.items():
+        if name in given:
+            values[name] = _value(shape, name, kind, given[name])
+        elif default is _REQUIRED:
+            raise InputError(f"--road {shape}: missing {name}; {shape} takes "
+                             f"{', '.join(params)}")
+        else:
+            values[name] = default
+    desc = text
+    tr = values.get("track", "both")
+    if shape == "flat":
+        return Road.flat()
+    if shape == "bump":
+        prof: Profile = Bump(values["height"], values["length"], values["start"])
+    elif shape == "pothole":
+        prof = Pothole(values["depth"], values["length"], values["start"])
+    elif shape == "sine":
+        prof = Sine(values["amplitude"], values["wavelength"], values["start"])
+    elif shape == "ramp":
+        prof = Ramp(values["height"], values["length"], values["start"])
+    elif shape == "iso8608":
+        if values["n_max"] <= values["n_min"]:
+            raise InputError(f"--road iso8608: n_max must be > n_min = {values['n_min']}, "
+                             f"got {values['n_max']}")
+        tw = values["track_width"] or track_width or 1.5
+        return iso8608(values["class"], seed=values["seed"], tracks=values["tracks"],
+                       track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
+                       lines=values["lines"], track=tr)
+    else:  # csv
+        road = read_profile_csv(values["file"], interp=values["interp"])
+        if tr == "both":
+            return road
+        return Road.on(road.left, tr, desc)
+    return Road.on(prof, tr, desc)

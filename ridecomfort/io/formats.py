@@ -1,0 +1,253 @@
+"""Matrices for people (text), for machines (JSON) and for papers (LaTeX)."""
+
+from __future__ import annotations
+
+import html
+import re
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from ..model.system import LinearSystem
+
+__all__ = ["entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
+           "latex_expr", "latex_bmatrix", "latex_text", "html_entry", "html_matrix", "system_html",
+           "system_latex_display"]
+
+MATRIX_TITLES = {
+    "M": "inertia matrix M",
+    "B": "damping matrix B",
+    "C": "stiffness matrix C",
+    "Kh": "road-height input matrix Kh",
+    "Bh": "road-rate input matrix Bh",
+}
+
+
+def entry_text(value: Any) -> str:
+    """One entry: sympy's ``str()`` for expressions, ``%.6g`` for numbers (exact 0 as ``0``)."""
+    if isinstance(value, int | float | np.floating | np.integer):
+        v = float(value)
+        return "0" if v == 0 else f"{v:.6g}"
+    return str(value)
+
+
+def _grid(mat) -> list[list[Any]]:
+    rows, cols = mat.shape
+    return [[mat[i, j] for j in range(cols)] for i in range(rows)]
+
+
+def matrix_text(mat, rows: tuple[str, ...], cols: tuple[str, ...],
+                row_breaks: tuple[int, ...] = (), col_breaks: tuple[int, ...] = ()) -> str:
+    """A matrix as a table with row and column names and block rules.
+
+    ``row_breaks`` and ``col_breaks`` are the indices before which a rule is
+    drawn (the block boundaries n | p | m).
+    """
+    cells = [[entry_text(v) for v in row] for row in _grid(mat)]
+    name_w = max([len(r) for r in rows] + [1])
+    widths = [max([len(c)] + [len(cells[i][j]) for i in range(len(rows))])
+              for j, c in enumerate(cols)]
+
+    def line(label: str, items: list[str]) -> str:
+        parts = []
+        for j, item in enumerate(items):
+            if j in col_breaks and j > 0:
+                parts.append("|")
+            parts.append(item.rjust(widths[j]))
+        return f"{label.ljust(name_w)}  " + " ".join(parts)
+
+    out = [line("", list(cols))]
+    rule_len = len(out[0])
+    for i, r in enumerate(rows):
+        if i in row_breaks and i > 0:
+            out.append("-" * rule_len)
+        out.append(line(r, cells[i]))
+    return "\n".join(s.rstrip() for s in out)
+
+
+def _breaks(system: LinearSystem) -> tuple[int, ...]:
+    return tuple(sorted({b for b in (system.n, system.n + system.p) if 0 < b < system.n_dof}))
+
+
+def system_text(system: LinearSystem, names: tuple[str, ...] = ("M", "B", "C", "Kh", "Bh")) -> str:
+    """Each matrix with its DOF names and the block boundaries n | p | m visible."""
+    breaks = _breaks(system)
+    kind = "symbolic" if system.symbolic else "numeric"
+    head = (f"{system.method} assembly, {kind}: n = {system.n} added-mass DOF, "
+            f"p = {system.p} body DOF, m = {system.m} wheel DOF "
+            f"({system.n_dof} x {system.n_dof})")
+    parts = [head]
+    for name in names:
+        mat = system.matrix(name)
+        cols = system.dof if name in ("M", "B", "C") else system.inputs
+        col_breaks = breaks if name in ("M", "B", "C") else ()
+        parts.append(f"{name}: {MATRIX_TITLES[name]}\n"
+                     + matrix_text(mat, system.dof, cols, breaks, col_breaks))
+    return "\n\n".join(parts) + "\n"
+
+
+def _json_entry(value: Any, symbolic: bool) -> Any:
+    if symbolic:
+        return str(value)
+    return float(value)
+
+
+def system_json(system: LinearSystem) -> dict[str, Any]:
+    """The JSON object of ``ridecomfort matrices --format json``.
+
+    Keys ``dof``, ``inputs``, ``sizes`` ({"n", "p", "m"}), ``method``,
+    ``symbolic`` and ``M``, ``B``, ``C``, ``Kh``, ``Bh`` as lists of rows:
+    numbers, or with symbolic entries strings in sympy's ``str()`` form.
+    """
+    out: dict[str, Any] = {
+        "method": system.method,
+        "symbolic": system.symbolic,
+        "dof": list(system.dof),
+        "inputs": list(system.inputs),
+        "sizes": {"n": system.n, "p": system.p, "m": system.m},
+    }
+    for name in ("M", "B", "C", "Kh", "Bh"):
+        out[name] = [[_json_entry(v, system.symbolic) for v in row]
+                     for row in _grid(system.matrix(name))]
+    return out
+
+
+def _latex_entry(value: Any) -> str:
+    if isinstance(value, int | float | np.floating | np.integer):
+        v = float(value)
+        if v == 0:
+            return "0"
+        mant, _, exp = f"{v:.6g}".partition("e")
+        return f"{mant} \\times 10^{{{int(exp)}}}" if exp else mant
+    import sympy
+
+    return sympy.latex(value)
+
+
+def matrix_latex(mat) -> str:
+    """A ``bmatrix`` environment."""
+    rows = [" & ".join(_latex_entry(v) for v in row) for row in _grid(mat)]
+    return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
+
+
+def system_latex(system: LinearSystem) -> str:
+    """M, B, C, Kh, Bh as LaTeX ``bmatrix`` equations, with the DOF order as a comment."""
+    parts = [f"% q = [{', '.join(system.dof)}]", f"% h = [{', '.join(system.inputs)}]",
+             f"% blocks: n = {system.n}, p = {system.p}, m = {system.m}"]
+    for name in ("M", "B", "C", "Kh", "Bh"):
+        tex = "K_h" if name == "Kh" else "B_h" if name == "Bh" else name
+        parts.append(f"\\[\n{tex} = {matrix_latex(system.matrix(name))}\n\\]")
+    return "\n".join(parts) + "\n"
+
+
+# -- LaTeX and HTML of symbols, matrices and systems (also Jupyter's displays) --------
+
+_LATEX_PATTERNS = (
+    (re.compile(r"^(cc|bc|dx|dy)(\d+)_(\d+)$"), lambda g: f"{g[1]}_{{{g[2]},{g[3]}}}"),
+    (re.compile(r"^cg(\d+)$"), lambda g: f"c_{{g{g[1]}}}"),
+    (re.compile(r"^kg(\d+)$"), lambda g: f"k_{{g{g[1]}}}"),
+    (re.compile(r"^mu(\d+)$"), lambda g: f"m_{{u{g[1]}}}"),
+    (re.compile(r"^e([XY])(\d+)$"), lambda g: f"e_{{{g[1]}{g[2]}}}"),
+    (re.compile(r"^I(xa|ya)(\d+)$"), lambda g: f"I_{{{g[1]}{g[2]}}}"),
+    (re.compile(r"^I([xy])$"), lambda g: f"I_{{{g[1]}}}"),
+    (re.compile(r"^(cc|bc|[abckm])(\d+)$"), lambda g: f"{g[1]}_{{{g[2]}}}"),
+)
+
+
+def latex_name(symbol: Any) -> str:
+    """The paper's way of writing a symbol: ``eY1`` -> ``e_{Y1}``, ``cg2`` -> ``c_{g2}``."""
+    name = str(symbol)
+    for pattern, build in _LATEX_PATTERNS:
+        g = pattern.match(name)
+        if g:
+            return build(g)
+    return name
+
+
+def latex_expr(value: Any) -> str:
+    """LaTeX of an entry, with the symbols written as in the paper."""
+    import sympy
+
+    if not isinstance(value, sympy.Basic):
+        value = sympy.sympify(value)
+    names = {s: latex_name(s) for s in value.free_symbols}
+    return sympy.latex(value, symbol_names=names)
+
+
+def latex_bmatrix(mat) -> str:
+    rows = [" & ".join(latex_expr(mat[i, j]) for j in range(mat.shape[1]))
+            for i in range(mat.shape[0])]
+    return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
+
+
+def latex_text(text: str) -> str:
+    out = text
+    for a, b in (("\\", "\\textbackslash{}"), ("_", "\\_"), ("&", "\\&"), ("%", "\\%"),
+                 ("#", "\\#"), ("ᵀ", "$^T$"), ("Σ", "$\\Sigma$")):
+        out = out.replace(a, b)
+    return out
+
+
+def html_entry(value: Any) -> str:
+    import numpy as np
+
+    if isinstance(value, int | float | np.floating | np.integer):
+        v = float(value)
+        return "0" if v == 0 else f"{v:.6g}"
+    if value == 0:
+        return "0"
+    return f"\\({html.escape(latex_expr(value))}\\)"
+
+
+def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=()) -> str:
+    """An HTML table; a rule left of each column in `col_breaks`, above each row in `row_breaks`."""
+    esc = html.escape
+
+    def style(i: int | None, j: int | None) -> str:
+        rules = []
+        if j is not None and j in col_breaks:
+            rules.append("border-left: 2px solid")
+        if i is not None and i in row_breaks:
+            rules.append("border-top: 2px solid")
+        return f" style=\"{'; '.join(rules)}\"" if rules else ""
+
+    out = ["<table>", "<tr><th></th>" + "".join(
+        f"<th{style(None, j)}>{esc(c)}</th>" for j, c in enumerate(cols)) + "</tr>"]
+    for i, r in enumerate(rows):
+        cells = "".join(f"<td{style(i, j)}>{html_entry(mat[i, j])}</td>"
+                        for j in range(len(cols)))
+        out.append(f"<tr><th{style(i, None)}>{esc(r)}</th>{cells}</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def system_html(system: LinearSystem) -> str:
+    """HTML tables of M, B, C, Kh, Bh with DOF names and the block rules n | p | m.
+
+    Symbolic entries are LaTeX in ``\\( ... \\)`` (typeset by Jupyter's MathJax).
+    """
+    breaks = tuple(b for b in (system.n, system.n + system.p) if 0 < b < system.n_dof)
+    titles = MATRIX_TITLES
+    kind = "symbolic" if system.symbolic else "numeric"
+    out = [f"<p>{html.escape(system.method)} assembly, {kind}: n = {system.n}, p = {system.p}, "
+           f"m = {system.m} ({system.n_dof} &times; {system.n_dof})</p>"]
+    for name in ("M", "B", "C", "Kh", "Bh"):
+        square = name in ("M", "B", "C")
+        cols = system.dof if square else system.inputs
+        out.append(f"<h4>{html.escape(titles[name])}</h4>")
+        out.append(html_matrix(system.matrix(name), system.dof, cols, breaks,
+                                breaks if square else ()))
+    return "\n".join(out)
+
+
+def system_latex_display(system: LinearSystem) -> str:
+    """M, B, C, Kh, Bh as one display-math string ``$$ ... $$`` for Jupyter."""
+    def mat_tex(mat) -> str:
+        return latex_bmatrix(mat) if system.symbolic else matrix_latex(mat)
+
+    q = ", ".join(f"\\text{{{latex_text(d)}}}" for d in system.dof)
+    parts = [f"q = [{q}]^T,\\quad n = {system.n},\\ p = {system.p},\\ m = {system.m}"]
+    for name, tex in (("M", "M"), ("B", "B"), ("C", "C"), ("Kh", "K_h"), ("Bh", "B_h")):
+        parts.append(f"{tex} = {mat_tex(system.matrix(name))}")
+    return "$$\\begin{gathered}\n" + " \\\\\n".join(parts) + "\n\\end{gathered}$$"
