@@ -13,6 +13,9 @@ __all__ = [
     "VehicleSpecError",
     "InputError",
     "FormulaError",
+    "ComputationError",
+    "RideComfortWarning",
+    "LiftOffWarning",
 ]
 
 
@@ -44,3 +47,19 @@ class InputError(RideComfortError, ValueError):
 
 class FormulaError(InputError):
     """A formula string that the restricted grammar does not accept."""
+
+
+class ComputationError(RideComfortError, RuntimeError):
+    """A computation failed on valid input (a singular solve, a non-finite result).
+
+    Not the user's mistake: the message says so and asks for a report.  The
+    command line prints it on one line and exits with status 1.
+    """
+
+
+class RideComfortWarning(UserWarning):
+    """Base class of the warnings ridecomfort issues for recoverable conditions."""
+
+
+class LiftOffWarning(RideComfortWarning):
+    """A wheel's total tire force goes below zero: the linear model holds it on the road."""

@@ -35,7 +35,7 @@ def axle_dicts(draw, *, spatial: bool, unsprung: bool, lever: bool = True) -> di
         d["tire"] = draw(_scaled(5e4, 3e6))
         d["unsprung_mass"] = draw(_scaled(10.0, 800.0))
         if draw(st.booleans()):
-            d["tire_damping"] = draw(_scaled(0.0, 2e3))
+            d["tire_damping"] = draw(st.one_of(st.just(0.0), _scaled(1e-3, 2e3)))
     elif draw(st.booleans()):
         d["tire"] = draw(st.one_of(st.just(float("inf")), _scaled(5e4, 3e6)))
     return d
@@ -64,7 +64,7 @@ def added_mass_dicts(draw, *, spatial: bool, kind: str | None = None) -> dict:
         if spatial:
             m["dy"] = sy * draw(_scaled(0.1, 0.6))
         if draw(st.booleans()):
-            m["damper"] = draw(_scaled(0.0, 5e3))
+            m["damper"] = draw(st.one_of(st.just(0.0), _scaled(1e-3, 5e3)))
         mounts.append(m)
     if spatial:
         (x0, y0), (x1, y1), (x2, y2) = ((m["dx"], m["dy"]) for m in mounts[:3])
@@ -91,6 +91,8 @@ def vehicle_dicts(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
     n_added = draw(st.integers(min_value=0, max_value=max_added))
     added = [draw(added_mass_dicts(spatial=spatial, kind=kind)) for _ in range(n_added)]
     d = {"model": model, "unsprung": unsprung, "body": body, "axle": axles}
+    if draw(st.booleans()):
+        d["gravity"] = draw(st.sampled_from([0.0, 1.62, 9.80665, 9.81]))
     if added:
         d["added_mass"] = added
     return d

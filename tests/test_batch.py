@@ -132,7 +132,7 @@ def test_wheel_hop_of_a_heavy_body():
     heavy = {k: topo.defaults[k] * 1e6 for k in ("M", "Ix", "Iy")}
     f = topo.frequencies(heavy)[0]
     a = v.axles[0]
-    hop = math.sqrt((a.wheel_spring + a.tire) / a.unsprung_mass) / (2 * math.pi)
+    hop = math.sqrt((a.spring * a.lever_ratio**2 + a.tire) / a.unsprung_mass) / (2 * math.pi)
     assert np.min(np.abs(f - hop)) / hop < 1e-3
 
 

@@ -6,6 +6,8 @@ section 5, independently of the assembly: the plane half car of the
 spatial two-axle car.
 """
 
+import math
+
 import numpy as np
 import pytest
 from numpy.testing import assert_allclose
@@ -34,8 +36,8 @@ def half_car_system(vehicle=None):
     seat = v.added_masses[0]
     a1, a2 = v.axles
     x1, x2 = a1.x, a2.x
-    c1, c2 = a1.wheel_spring, a2.wheel_spring
-    k1, k2 = a1.wheel_damper, a2.wheel_damper
+    c1, c2 = a1.spring * a1.lever_ratio**2, a2.spring * a2.lever_ratio**2
+    k1, k2 = a1.damper * a1.damper_lever_ratio**2, a2.damper * a2.damper_lever_ratio**2
     g1, g2 = a1.tire, a2.tire
     d1, d2 = a1.tire_damping, a2.tire_damping
     e = seat.x
@@ -87,10 +89,10 @@ def reduced_car_system():
     for k, w in enumerate(v.wheels):
         a = v.axles[w.axle]
         g = np.array([1.0, -w.y, w.x])
-        C += a.series_spring * np.outer(g, g)
-        B += a.wheel_damper * np.outer(g, g)
-        Kh[:, k] = a.series_spring * g
-        Bh[:, k] = a.wheel_damper * g
+        C += _series(a) * np.outer(g, g)
+        B += a.damper * a.damper_lever_ratio**2 * np.outer(g, g)
+        Kh[:, k] = _series(a) * g
+        Bh[:, k] = a.damper * a.damper_lever_ratio**2 * g
     M = np.diag([v.body.mass, v.body.roll_inertia, v.body.pitch_inertia])
     return LinearSystem(M, B, C, Kh, Bh, v.dof, v.inputs, n=0, p=3, m=0), v
 
@@ -140,8 +142,8 @@ def test_reduced_wheel_channels_by_hand():
     w = q[0] - yy * q[1] + x * q[2]
     wd = qd[0] - yy * qd[1] + x * qd[2]
     assert_allclose(y[0], h[3] - w, rtol=1e-14)
-    assert_allclose(y[1], a.series_spring * (h[3] - w) + a.wheel_damper * (hd[3] - wd),
-                    rtol=1e-13)
+    kw = a.damper * a.damper_lever_ratio**2
+    assert_allclose(y[1], _series(a) * (h[3] - w) + kw * (hd[3] - wd), rtol=1e-13)
 
 
 def test_body_point_and_dof_channels():
@@ -192,3 +194,9 @@ def test_plane_body_point_needs_y_zero():
         channel_matrices(sys_, v, ["body@x=1,y=0.5:acc"])
     ch = channel_matrices(sys_, v, ["body@x=1:acc"])
     assert_allclose(ch.Ca[0], [0, 1, 1, 0, 0])
+
+
+def _series(a) -> float:
+    """Paper eq. (1) by hand: the wheel rate in series with the tire (rigid: the wheel rate)."""
+    cw = a.spring * a.lever_ratio**2
+    return cw if math.isinf(a.tire) else cw * a.tire / (cw + a.tire)

@@ -132,12 +132,19 @@ def test_lagrange_method_prints_the_same_matrices(capsys, symbolic):
     assert code == 0
     a, b = json.loads(formal), json.loads(derived)
     assert (a["method"], b["method"]) == ("formal", "lagrange")
+    if symbolic:   # the formal side's symbols, defined in the description's
+        from ridecomfort.derive.parameters import parameters
+        from ridecomfort.examples import load_example
+
+        defs = parameters(load_example("bus"), symbolic=True).definitions
     for name in ("M", "B", "C", "Kh", "Bh"):
         if symbolic:
             import sympy
 
-            diff = sympy.Matrix(a[name]) - sympy.Matrix(b[name])  # sympy's own str() output
-            assert diff.expand() == sympy.zeros(*diff.shape)
+            # sympy's own str() output
+            diff = sympy.Matrix(a[name]).xreplace(defs) - sympy.Matrix(b[name])
+            assert diff.applyfunc(lambda e: sympy.cancel(sympy.expand(e))) == \
+                sympy.zeros(*diff.shape)
         else:
             x, y = np.array(a[name]), np.array(b[name])
             assert_allclose(x, y, rtol=1e-12, atol=1e-12 * np.abs(x).max())
@@ -150,8 +157,11 @@ def test_equations_text_and_latex(capsys):
     v = load_example("half-car")
     assert [r.split("]")[0][1:] for r in rows] == list(v.dof)
     wheel = rows[v.dof.index("w1.z")]
-    assert wheel.startswith("[w1.z]  mu1*w1.z''") and wheel.endswith("= cg1*h1 + kg1*h1'")
-    assert "(c1 + cg1)*w1.z" in wheel
+    # the energy side in the description's symbols: the spring cr1 at its axis, x1 signed,
+    # and the weight of the wheel on the right
+    assert wheel.startswith("[w1.z]  mu1*w1.z''")
+    assert wheel.endswith("= -g*mu1 + cg1*h1 + kg1*h1'")
+    assert "(cg1 + cr1)*w1.z" in wheel and "cr1*x1*body.pitch" in wheel
     code, out, _ = run(capsys, "equations", "--example", "half-car", "--format", "latex")
     assert code == 0
     assert out.count("&=") == len(v.dof) and "\\begin{align}" in out

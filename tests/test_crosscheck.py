@@ -15,7 +15,12 @@ from strategies import vehicles
 from ridecomfort import Vehicle, examples, loads
 from ridecomfort.cli import main
 from ridecomfort.derive.assembly import assemble
-from ridecomfort.derive.crosscheck import check_against, compare, crosscheck
+from ridecomfort.derive.crosscheck import (
+    check_against,
+    compare,
+    crosscheck,
+    substitute_definitions,
+)
 from ridecomfort.derive.energy import derive_system
 from ridecomfort.derive.family import random_vehicles
 from ridecomfort.examples import example_names, load_example
@@ -172,9 +177,16 @@ def test_third_opinion_sympy_lagranges_method():
         Mm = eqs.jacobian(qdd)
         Bm = eqs.jacobian(qd)
         Cm = eqs.jacobian(qs)
-        s = assemble(v, symbolic=True)
-        for ours, theirs in ((s.M, Mm), (s.B, Bm), (s.C, Cm)):
-            assert (sp.Matrix(ours) - theirs).expand() == sp.zeros(*ours.shape)
+        # the massless wheel nodes of a reduced model: eliminated here by hand, the
+        # Schur complement of C (they carry no mass and no damping)
+        n = len(v.dof)
+        kept, nodes = slice(0, n), slice(n, len(qs))
+        assert Mm[:, nodes] == sp.zeros(len(qs), len(qs) - n) and Bm[:, nodes].is_zero_matrix
+        Cm = Cm[kept, kept] - Cm[kept, nodes] * Cm[nodes, nodes].inv() * Cm[nodes, kept]
+        s = substitute_definitions(assemble(v, symbolic=True))
+        for ours, theirs in ((s.M, Mm[kept, kept]), (s.B, Bm[kept, kept]), (s.C, Cm)):
+            diff = (sp.Matrix(ours) - theirs).applyfunc(lambda e: sp.cancel(sp.together(e)))
+            assert diff == sp.zeros(*ours.shape)
 
 
 # -- research validation: --against ------------------------------------------------
@@ -234,12 +246,14 @@ def test_check_default_truck(capsys):
     assert code == 0
     assert out.startswith("8-wheel truck: formal block assembly against the energy derivation")
     assert out.rstrip().endswith("AGREE")
-    assert out.count("entries compared: agree") == 5
+    assert out.count("entries compared: agree") == 6      # M, B, C, Kh, Bh and F
 
 
 def test_check_json_and_exit_1_on_disagreement(capsys, tmp_path):
     code, out, _ = run(capsys, "check", "--example", "car", "--format", "json")
-    assert code == 0 and json.loads(out) == {"agree": True, "mismatches": []}
+    data = json.loads(out)
+    assert code == 0 and data["agree"] is True and data["mismatches"] == []
+    assert data["compared"] == {"M": 64, "B": 64, "C": 64, "Kh": 32, "Bh": 32, "F": 8}
     code, out, _ = run(capsys, "check", "--example", "paper-4-wheel", "--against",
                        _data("paper-4-wheel-printed-C.json"), "--format", "json")
     assert code == 1

@@ -2,6 +2,10 @@
 
 References are written here from the physics (CONTRACT.md section 5) or copied
 from the paper (eqs. 5 and 6), independently of ridecomfort.derive.assembly.
+The energy side works in the description's symbols (cr1 the spring at its
+axis, i1 its lever ratio, x2 the signed position, ...); the references in the
+paper's symbols are turned into those by the paper's definitions, written
+here by hand (the lever rule c = cr i², eq. (1), a = |x|).
 """
 
 import numpy as np
@@ -18,11 +22,19 @@ S = sp.symbols
 MATS = ("M", "B", "C", "Kh", "Bh")
 
 
-def exact_equal(a, b):
+def exact_equal(a, b, defs=None):
+    """Equal as rational functions, after substituting the paper's symbols `defs` in `b`."""
     a, b = sp.Matrix(a), sp.Matrix(b)
+    if defs:
+        b = b.xreplace(defs)
     assert a.shape == b.shape
-    diff = sp.expand(a - b)
+    diff = (a - b).applyfunc(lambda e: sp.cancel(sp.together(sp.expand(e))))
     assert diff == sp.zeros(*a.shape), diff
+
+
+def series(c, cg):
+    """Paper eq. (1), by hand."""
+    return c * cg / (c + cg)
 
 
 def close(actual, expected):
@@ -132,13 +144,20 @@ def test_plane_reduced_bounce_pitch_numbers():
 def test_plane_reduced_bounce_pitch_symbols():
     s = derive_system(plane_reduced(), symbolic=True)
     M, Iy, a1, a2, c1, c2, k1, k2 = S("M Iy a1 a2 c1 c2 k1 k2")
+    x1, x2, cr1, cr2, i1, ik1, kr1, kr2, cg1, cg2 = S("x1 x2 cr1 cr2 i1 ik1 kr1 kr2 cg1 cg2")
+    # the paper's symbols in the description's: the lever rule and eq. (1), a_j = |x_j|
+    defs = {a1: x1, a2: -x2, c1: series(cr1 * i1**2, cg1), c2: series(cr2, cg2),
+            k1: kr1 * ik1**2, k2: kr2}
     exact_equal(s.M, [[M, 0], [0, Iy]])
-    exact_equal(s.C, [[c1 + c2, c1 * a1 - c2 * a2], [c1 * a1 - c2 * a2, c1 * a1**2 + c2 * a2**2]])
-    exact_equal(s.B, [[k1 + k2, k1 * a1 - k2 * a2], [k1 * a1 - k2 * a2, k1 * a1**2 + k2 * a2**2]])
-    exact_equal(s.Kh, [[c1, c2], [c1 * a1, -c2 * a2]])
-    exact_equal(s.Bh, [[k1, k2], [k1 * a1, -k2 * a2]])
+    exact_equal(s.C, [[c1 + c2, c1 * a1 - c2 * a2], [c1 * a1 - c2 * a2, c1 * a1**2 + c2 * a2**2]],
+                defs)
+    exact_equal(s.B, [[k1 + k2, k1 * a1 - k2 * a2], [k1 * a1 - k2 * a2, k1 * a1**2 + k2 * a2**2]],
+                defs)
+    exact_equal(s.Kh, [[c1, c2], [c1 * a1, -c2 * a2]], defs)
+    exact_equal(s.Bh, [[k1, k2], [k1 * a1, -k2 * a2]], defs)
     assert isinstance(s.C, sp.ImmutableMatrix)
-    assert s.values[sp.Symbol("a2")] == 1.5 and s.values[sp.Symbol("M")] == 1200.0
+    assert s.values[x2] == -1.5 and s.values[sp.Symbol("M")] == 1200.0
+    assert s.values[i1] == 0.8 and s.values[ik1] == 0.9
 
 
 # -- the 4-DOF plane half car with unsprung masses ------------------------------------
@@ -148,23 +167,28 @@ def test_plane_half_car_with_unsprung_masses():
     assert s.dof == ("body.z", "body.pitch", "w1.z", "w2.z") and (s.n, s.p, s.m) == (0, 2, 2)
     M, Iy, a1, a2, c1, c2, k1, k2, cg1, cg2, kg1, mu1, mu2 = S(
         "M Iy a1 a2 c1 c2 k1 k2 cg1 cg2 kg1 mu1 mu2")
+    x1, x2, cr1, cr2, i2, kr1, kr2 = S("x1 x2 cr1 cr2 i2 kr1 kr2")
+    # the rear lever ratio 0.7 carries spring and damper: c2 = cr2 i2², k2 = kr2 i2²
+    defs = {a1: x1, a2: -x2, c1: cr1, c2: cr2 * i2**2, k1: kr1, k2: kr2 * i2**2}
     exact_equal(s.M, sp.diag(M, Iy, mu1, mu2))
     exact_equal(s.C, [
         [c1 + c2, c1 * a1 - c2 * a2, -c1, -c2],
         [c1 * a1 - c2 * a2, c1 * a1**2 + c2 * a2**2, -c1 * a1, c2 * a2],
         [-c1, -c1 * a1, c1 + cg1, 0],
         [-c2, c2 * a2, 0, c2 + cg2],
-    ])
+    ], defs)
     exact_equal(s.B, [
         [k1 + k2, k1 * a1 - k2 * a2, -k1, -k2],
         [k1 * a1 - k2 * a2, k1 * a1**2 + k2 * a2**2, -k1 * a1, k2 * a2],
         [-k1, -k1 * a1, k1 + kg1, 0],           # rear tire damping 0: no kg2
         [-k2, k2 * a2, 0, k2],
-    ])
+    ], defs)
     exact_equal(s.Kh, [[0, 0], [0, 0], [cg1, 0], [0, cg2]])
     exact_equal(s.Bh, [[0, 0], [0, 0], [kg1, 0], [0, 0]])
-    # the rear spring carries the lever ratio: c2 = 1.8e4 * 0.7²
-    assert s.values[c2] == pytest.approx(1.8e4 * 0.49, rel=1e-15)
+    assert s.values[i2] == 0.7 and s.values[cr2] == 1.8e4
+    # the weights: F = -g [M, 0, mu1, mu2]
+    g = sp.Symbol("g")
+    exact_equal(s.F, [[-g * M], [0], [-g * mu1], [-g * mu2]])
 
 
 # -- the paper's eq. (5) and eq. (6) ---------------------------------------------------
@@ -172,15 +196,23 @@ def test_plane_half_car_with_unsprung_masses():
 def test_paper_eq5_spatial_reduced_two_axles():
     s = derive_system(spatial_reduced(), symbolic=True)
     M, Ix, Iy, a1, a2, b1, b2, c1, c2 = S("M Ix Iy a1 a2 b1 b2 c1 c2")
+    defs = _paper_defs_spatial_reduced()
     exact_equal(s.C, [
         [2 * (c1 + c2), 0, 2 * (c1 * a1 - c2 * a2)],
         [0, 2 * (c1 * b1**2 + c2 * b2**2), 0],
         [2 * (c1 * a1 - c2 * a2), 0, 2 * (c1 * a1**2 + c2 * a2**2)],
-    ])
+    ], defs)
     exact_equal(s.M, sp.diag(M, Ix, Iy))
     # road: wheel (x, +-b) pushes w = z - y roll + x pitch
     exact_equal(s.Kh, [[c1, c1, c2, c2], [-c1 * b1, c1 * b1, -c2 * b2, c2 * b2],
-                       [c1 * a1, c1 * a1, -c2 * a2, -c2 * a2]])
+                       [c1 * a1, c1 * a1, -c2 * a2, -c2 * a2]], defs)
+
+
+def _paper_defs_spatial_reduced() -> dict:
+    """c_j of eq. (1) for a spring and a tire in series (no lever), a_j = |x_j|."""
+    a1, a2, c1, c2 = S("a1 a2 c1 c2")
+    x1, x2, cr1, cr2, cg1, cg2 = S("x1 x2 cr1 cr2 cg1 cg2")
+    return {a1: x1, a2: -x2, c1: series(cr1, cg1), c2: series(cr2, cg2)}
 
 
 def test_paper_eq6_two_one_point_masses():
@@ -188,6 +220,7 @@ def test_paper_eq6_two_one_point_masses():
     assert s.dof[:2] == ("a1.z", "a2.z") and (s.n, s.p, s.m) == (2, 3, 0)
     cc1, cc2, eX1, eX2, eY1, eY2 = S("cc1 cc2 eX1 eX2 eY1 eY2")
     a1, a2, b1, b2, c1, c2 = S("a1 a2 b1 b2 c1 c2")
+    defs = _paper_defs_spatial_reduced()
     c12 = [[-cc1, cc1 * eY1, -cc1 * eX1], [-cc2, cc2 * eY2, -cc2 * eX2]]
     exact_equal(s.block("c11"), sp.diag(cc1, cc2))
     exact_equal(s.block("c12"), c12)
@@ -195,12 +228,14 @@ def test_paper_eq6_two_one_point_masses():
     # the paper's printed first column of [c22]
     exact_equal(s.block("c22")[:, 0], [[2 * (c1 + c2) + cc1 + cc2],
                                         [-(cc1 * eY1 + cc2 * eY2)],
-                                        [2 * (c1 * a1 - c2 * a2) + cc1 * eX1 + cc2 * eX2]])
+                                        [2 * (c1 * a1 - c2 * a2) + cc1 * eX1 + cc2 * eX2]], defs)
     # and the rest, from Pi = 1/2 cc (z_i - z + eY roll - eX pitch)²
     c22 = s.block("c22")
-    exact_equal([[c22[1, 1]]], [[2 * (c1 * b1**2 + c2 * b2**2) + cc1 * eY1**2 + cc2 * eY2**2]])
+    exact_equal([[c22[1, 1]]], [[2 * (c1 * b1**2 + c2 * b2**2) + cc1 * eY1**2 + cc2 * eY2**2]],
+                defs)
     exact_equal([[c22[1, 2]]], [[-(cc1 * eX1 * eY1 + cc2 * eX2 * eY2)]])
-    exact_equal([[c22[2, 2]]], [[2 * (c1 * a1**2 + c2 * a2**2) + cc1 * eX1**2 + cc2 * eX2**2]])
+    exact_equal([[c22[2, 2]]], [[2 * (c1 * a1**2 + c2 * a2**2) + cc1 * eX1**2 + cc2 * eX2**2]],
+                defs)
     m1, m2 = S("m1 m2")
     exact_equal(s.block("m11"), sp.diag(m1, m2))
     exact_equal(s.Kh[:2, :], sp.zeros(2, 4))
@@ -286,18 +321,24 @@ def test_static_road_lift_lifts_the_body():
 # -- the energies themselves -------------------------------------------------------------
 
 def test_energies_of_the_reduced_plane_model():
+    """The springs in series with the tires through massless wheel nodes; weights m g z."""
     E = energies(plane_reduced(), symbolic=True)
     assert isinstance(E, Energies)
-    z, th, dz, dth = S("body.z body.pitch body.z' body.pitch'")
+    z, th, dz, dth, y1, y2 = S("body.z body.pitch body.z' body.pitch' w1.z w2.z")
     h1, h2, dh1, dh2 = S("h1 h2 h1' h2'")
-    M, Iy, a1, a2, c1, c2, k1, k2 = S("M Iy a1 a2 c1 c2 k1 k2")
+    M, Iy, g, x1, x2, cr1, cr2, i1, ik1, kr1, kr2, cg1, cg2 = S(
+        "M Iy g x1 x2 cr1 cr2 i1 ik1 kr1 kr2 cg1 cg2")
     half = sp.Rational(1, 2)
-    assert E.q == (z, th) and E.qdot == (dz, dth) and E.h == (h1, h2) and E.hdot == (dh1, dh2)
+    assert E.q == (z, th, y1, y2) and E.massless == (y1, y2)
+    assert E.h == (h1, h2) and E.hdot == (dh1, dh2)
     assert sp.expand(E.T - half * (M * dz**2 + Iy * dth**2)) == 0
-    assert sp.expand(E.Pi - half * (c1 * (z + a1 * th - h1) ** 2
-                                    + c2 * (z - a2 * th - h2) ** 2)) == 0
-    assert sp.expand(E.R - half * (k1 * (dz + a1 * dth - dh1) ** 2
-                                   + k2 * (dz - a2 * dth - dh2) ** 2)) == 0
+    # the lever of Fig. 3b on the spring, the tire from the node to the road
+    assert sp.expand(E.Pi - g * M * z - half * (
+        cr1 * (i1 * (y1 - z - x1 * th)) ** 2 + cg1 * (h1 - y1) ** 2
+        + cr2 * (y2 - z - x2 * th) ** 2 + cg2 * (h2 - y2) ** 2)) == 0
+    # the damper from the body point, through its lever, to the road
+    assert sp.expand(E.R - half * (kr1 * (ik1 * (dh1 - dz - x1 * dth)) ** 2
+                                   + kr2 * (dh2 - dz - x2 * dth) ** 2)) == 0
 
 
 def test_zero_dampers_leave_no_damping():
@@ -321,13 +362,13 @@ def test_equations_one_per_dof():
     t = sp.Symbol("t")
     z, th, w1 = (sp.Function(n)(t) for n in ("body.z", "body.pitch", "w1.z"))
     h1 = sp.Function("h1")(t)
-    mu1, c1, k1, cg1, kg1, a1 = S("mu1 c1 k1 cg1 kg1 a1")
-    # wheel 1: mu1 w'' + k1 (w' - z' - a1 th') + kg1 w' + c1 (w - z - a1 th) + cg1 w
-    #          = cg1 h1 + kg1 h1'
-    lhs = (mu1 * w1.diff(t, 2) + k1 * (w1.diff(t) - z.diff(t) - a1 * th.diff(t))
-           + kg1 * w1.diff(t) + c1 * (w1 - z - a1 * th) + cg1 * w1)
+    mu1, cr1, kr1, cg1, kg1, x1, g = S("mu1 cr1 kr1 cg1 kg1 x1 g")
+    # wheel 1: mu1 w'' + kr1 (w' - z' - x1 th') + kg1 w' + cr1 (w - z - x1 th) + cg1 w
+    #          = -g mu1 + cg1 h1 + kg1 h1'
+    lhs = (mu1 * w1.diff(t, 2) + kr1 * (w1.diff(t) - z.diff(t) - x1 * th.diff(t))
+           + kg1 * w1.diff(t) + cr1 * (w1 - z - x1 * th) + cg1 * w1)
     assert sp.expand(eqs[2].lhs - lhs) == 0
-    assert sp.expand(eqs[2].rhs - (cg1 * h1 + kg1 * h1.diff(t))) == 0
+    assert sp.expand(eqs[2].rhs - (-g * mu1 + cg1 * h1 + kg1 * h1.diff(t))) == 0
     numeric = equations(v, symbolic=False)
     assert not any(e.free_symbols - {t} for e in numeric)
 

@@ -8,6 +8,7 @@ import sympy as sp
 from ridecomfort import Vehicle
 from ridecomfort.derive.assembly import assemble
 from ridecomfort.derive.energy import derive_system
+from ridecomfort.derive.parameters import parameters
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
 from ridecomfort.io.formats import latex_name, system_html, system_latex_display
@@ -85,6 +86,7 @@ def test_the_cargo_share_is_what_removing_the_cargo_removes():
     data["added_mass"] = data["added_mass"][:2]
     without = derive_system(Vehicle.from_dict(data), symbolic=True)
     ex = explain(full)
+    defs = parameters(full, symbolic=True).definitions     # the paper's symbols, defined
     keep = [full.dof.index(d) for d in without.dof]
     for s in (ex.submatrix("c22"), ex.submatrix("c12")):
         cargo = {(e.row, e.col): share for src, items in s.by_element()
@@ -95,7 +97,8 @@ def test_the_cargo_share_is_what_removing_the_cargo_removes():
                 continue  # the cargo's own row
             i, j = without.dof.index(e.row), without.dof.index(e.col)
             full_value = ex.system.C[keep[i], keep[j]]
-            assert sp.expand(full_value - without.C[i, j] - cargo.get((e.row, e.col), 0)) == 0
+            share = sp.S(cargo.get((e.row, e.col), 0))
+            assert sp.expand((full_value - share).xreplace(defs) - without.C[i, j]) == 0
 
 
 def test_paper_c22_roll_member_traced(truck):
@@ -163,8 +166,9 @@ def test_lagrange_method_gives_the_same_blocks():
     v = load_example("car")
     a, b = explain(v), explain(v, method="lagrange")
     assert [s.name for s in a.submatrices] == [s.name for s in b.submatrices]
+    defs = parameters(v, symbolic=True).definitions        # the energy side: cr1, i1, x2, ...
     for s, t in zip(a.submatrices, b.submatrices, strict=True):
-        assert (s.value - t.value).applyfunc(sp.expand).is_zero_matrix
+        assert (s.value.xreplace(defs) - t.value).applyfunc(sp.expand).is_zero_matrix
 
 
 # -- LaTeX, Markdown, Jupyter ----------------------------------------------------------------

@@ -252,7 +252,8 @@ def test_examples(name):
         for j in range(len(vehicle.axles)):
             a = vehicle.axles[j]
             # wheel hop about sqrt((c_w + c_g) / m_u): the highest wheel mode is near it
-            hop = math.sqrt((a.wheel_spring + a.tire) / a.unsprung_mass) / (2 * math.pi)
+            cw = a.spring * a.lever_ratio**2
+            hop = math.sqrt((cw + a.tire) / a.unsprung_mass) / (2 * math.pi)
             assert np.min(np.abs(r.undamped_hz - hop) / hop) < 0.1
     # undamped problem with B removed equals the damped one with zero damping
     s0 = system(s.M, np.zeros_like(s.B), s.C, s.dof)

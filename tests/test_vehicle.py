@@ -80,18 +80,28 @@ def test_defaults_of_damper_lever_ratio_and_reduced_tire():
     v = Vehicle.from_dict(d)
     assert v.axles[0].damper_lever_ratio == 0.8
     assert math.isinf(v.axles[1].tire)
-    assert v.axles[1].series_spring == v.axles[1].wheel_spring
     assert v.m == 0 and v.dof[-1] == "body.pitch"
 
 
-def test_derived_rates():
+def test_the_description_holds_what_the_file_says_and_nothing_derived():
     d = base()
     d["axle"][0].update(lever_ratio=0.8, damper_lever_ratio=0.5, spring=1e4, damper=100.0,
                         tire=4e4)
     a = Vehicle.from_dict(d).axles[0]
-    assert a.wheel_spring == pytest.approx(6400.0, rel=1e-15)
-    assert a.wheel_damper == pytest.approx(25.0, rel=1e-15)
-    assert a.series_spring == pytest.approx(6400.0 * 4e4 / (6400.0 + 4e4), rel=1e-15)
+    assert (a.spring, a.damper, a.lever_ratio, a.damper_lever_ratio, a.tire) == (
+        1e4, 100.0, 0.8, 0.5, 4e4)
+    # the rates at the wheel are the formal side's formulas, not the description's
+    for derived in ("wheel_spring", "wheel_damper", "series_spring"):
+        assert not hasattr(a, derived)
+
+
+def test_gravity_defaults_to_standard_and_is_checked():
+    assert Vehicle.from_dict(base()).gravity == 9.80665
+    d = base()
+    d["gravity"] = 0.0
+    assert Vehicle.from_dict(d).gravity == 0.0
+    d["gravity"] = -9.81
+    assert problems(d) == ["gravity: must be >= 0, got -9.81"]
 
 
 @pytest.mark.parametrize(("path", "value", "message"), [
@@ -114,7 +124,7 @@ def test_derived_rates():
     (("axle", 0, "half_track"), DELETE, "axle[1].half_track: required in the spatial"),
     (("axle", 0, "x"), DELETE, "axle[1].x: required"),
     (("axle", 0, "color"), "red", "axle[1].color: unknown key"),
-    (("axle", 0, "number"), 0, "axle[1].number: must be a whole number >= 1"),
+    (("axle", 0, "number"), 0, "axle[1].number: must be a whole number from 1 to 10000"),
     (("axle", 1, "number"), 1, "axle[2].number: must be unique"),
     (("body", "mass"), -1, "body.mass: must be > 0, got -1"),
     (("body", "roll_inertia"), 0.0, "body.roll_inertia: must be > 0"),

@@ -2,8 +2,11 @@
 
 Each subcommand lives in a module of this package that exposes
 ``register(subparsers)``; it adds its parser and sets ``run`` to a function
-``run(args) -> int``.  Exit status: 0 success, 1 a failed check, 2 bad input
-or usage (one line on stderr, no traceback).
+``run(args) -> int``.  Exit status: 0 success, 1 a failed check or a
+computation that failed on valid input (one line, asking for a report), 2
+bad input or usage (one line on stderr, no traceback).  Warnings (a wheel
+that lifts off, an estimate that could not be made) are one line each on
+stderr, ``ridecomfort: warning: ...``, and do not change the status.
 """
 
 from __future__ import annotations
@@ -11,8 +14,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 
-from ..exceptions import RideComfortError
+from ..exceptions import ComputationError, RideComfortError
 
 __all__ = ["main"]
 
@@ -21,6 +25,7 @@ COMMANDS = (
     "matrices",
     "check",
     "equations",
+    "static",
     "modes",
     "frf",
     "simulate",
@@ -37,6 +42,7 @@ examples:
   ridecomfort matrices                      # the built-in 8-wheel truck, formal assembly
   ridecomfort matrices --example paper-4-wheel --symbolic
   ridecomfort check --family 100            # 100 random 4-8 wheel vehicles
+  ridecomfort static --example car          # wheel loads, sag, spring forces
   ridecomfort modes --example car
   ridecomfort simulate --example car --road bump:height=0.05,length=0.5 --speed 10 --duration 2
   ridecomfort comfort --example car --road iso8608:class=C --speed 20
@@ -81,16 +87,49 @@ def main(argv: list[str] | None = None) -> int:
     if getattr(args, "run", None) is None:
         parser.print_help(sys.stderr)
         return 2
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        status = _run(args)
+    _print_warnings(caught)
+    return status
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         return int(args.run(args) or 0)
+    except ComputationError as exc:
+        print(f"ridecomfort: internal error: {_one_line(exc)}", file=sys.stderr)
+        return 1
     except RideComfortError as exc:
-        lines = str(exc).splitlines() or [exc.__class__.__name__]
-        msg = lines[0] if len(lines) == 1 else f"{lines[0]} (and {len(lines) - 1} more problem" \
-            f"{'s' if len(lines) > 2 else ''}: " + "; ".join(lines[1:]) + ")"
-        print(f"ridecomfort: error: {msg}", file=sys.stderr)
+        print(f"ridecomfort: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         return 0
     except KeyboardInterrupt:
         print("ridecomfort: interrupted", file=sys.stderr)
         return 130
+
+
+def _one_line(exc: Exception) -> str:
+    lines = str(exc).splitlines() or [exc.__class__.__name__]
+    if len(lines) == 1:
+        return lines[0]
+    return (f"{lines[0]} (and {len(lines) - 1} more problem{'s' if len(lines) > 2 else ''}: "
+            + "; ".join(lines[1:]) + ")")
+
+
+#: Warnings for developers, not for the user of the command line.
+_QUIET = (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning)
+
+
+def _print_warnings(caught: list) -> None:
+    """Each distinct warning once, on one line."""
+    seen: set[str] = set()
+    for w in caught:
+        if issubclass(w.category, _QUIET):
+            continue
+        text = " ".join(str(w.message).split())
+        if text in seen:
+            continue
+        seen.add(text)
+        print(f"ridecomfort: warning: {text}", file=sys.stderr)

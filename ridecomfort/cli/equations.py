@@ -22,7 +22,10 @@ def register(sub) -> None:
         "equations", help="print the differential equations of motion from the energies",
         description="Derive the equations of motion of a vehicle from its energies T, Pi and "
         "Rayleigh function R with Lagrange's equation and print them, one per DOF: "
-        "sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) = sum_k (Kh_ik h_k + Bh_ik h_k').",
+        "sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) = F_i + sum_k (Kh_ik h_k + Bh_ik h_k'), "
+        "F the weights.  The energy side writes the file's numbers (or, symbolic, their "
+        "symbols cr1, i1, x2, ... of CONTRACT.md section 6): the rate at the wheel and the "
+        "spring in series with the tire come out of the equations.",
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
     p.add_argument("--numeric", action="store_true",
@@ -46,7 +49,7 @@ def _text_sum(terms: list[tuple[object, str]]) -> str:
             text = text[1:]
         if " + " in text or " - " in text:
             text = f"({text})"
-        piece = name if text == "1" else f"{text}*{name}"
+        piece = text if not name else name if text == "1" else f"{text}*{name}"
         out += (" - " if neg else " + ") + piece if out else ("-" if neg else "") + piece
     return out or "0"
 
@@ -72,7 +75,7 @@ def _latex_sum(terms: list[tuple[object, str]]) -> str:
         tex = sympy.latex(c)
         if isinstance(c, sympy.Add):
             tex = rf"\left({tex}\right)"
-        piece = name if c == 1 else f"{tex} {name}"
+        piece = tex if not name else name if c == 1 else f"{tex} {name}"
         out += (" - " if neg else " + ") + piece if out else ("-" if neg else "") + piece
     return out or "0"
 
@@ -91,14 +94,15 @@ def run(args: argparse.Namespace) -> int:
             lhs = (_terms(s.M[i, :], [_latex_name(d, 2) for d in dof])
                    + _terms(s.B[i, :], [_latex_name(d, 1) for d in dof])
                    + _terms(s.C[i, :], [_latex_name(d) for d in dof]))
-            rhs = (_terms(s.Kh[i, :], [f"h_{{{h[1:]}}}" for h in inputs])
+            rhs = (_terms([s.F[i]], [""]) + _terms(s.Kh[i, :], [f"h_{{{h[1:]}}}" for h in inputs])
                    + _terms(s.Bh[i, :], [f"\\dot{{h}}_{{{h[1:]}}}" for h in inputs]))
             lines.append(f"{_latex_sum(lhs)} &= {_latex_sum(rhs)}")
         else:
             lhs = (_terms(s.M[i, :], [f"{d}''" for d in dof])
                    + _terms(s.B[i, :], [f"{d}'" for d in dof])
                    + _terms(s.C[i, :], dof))
-            rhs = (_terms(s.Kh[i, :], inputs) + _terms(s.Bh[i, :], [f"{h}'" for h in inputs]))
+            rhs = (_terms([s.F[i]], [""]) + _terms(s.Kh[i, :], inputs)
+                   + _terms(s.Bh[i, :], [f"{h}'" for h in inputs]))
             lines.append(f"[{dof[i]}]  {_text_sum(lhs)} = {_text_sum(rhs)}")
     if latex:
         sys.stdout.write(f"% {vehicle.name}: Lagrange's equation, q = [{', '.join(dof)}]\n"

@@ -102,20 +102,20 @@ def assemble(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     if symbolic:
         layout = _layout(vehicle)
         par = parameters(vehicle, symbolic=True)
-        M, B, C, Kh, Bh = (_to_sympy(a) for a in _fill(layout, par))
-        values = dict(par.values)
+        M, B, C, Kh, Bh, F = (_to_sympy(a) for a in _fill(layout, par))
+        values, definitions = dict(par.values), dict(par.definitions)
     else:
         kept = vehicle.__dict__.get(_CACHE)
         if kept is None:  # a Vehicle is immutable: its matrices are filled once
             layout = _layout(vehicle)
             kept = vehicle.__dict__[_CACHE] = layout, _fill(layout, parameters(vehicle))
         layout, matrices = kept
-        M, B, C, Kh, Bh = (a.copy() for a in matrices)
-        values = {}
+        M, B, C, Kh, Bh, F = (a.copy() for a in matrices)
+        values, definitions = {}, {}
     # the names and block sizes follow from the topology, as the layout does (CONTRACT.md section 4)
     return LinearSystem(M=M, B=B, C=C, Kh=Kh, Bh=Bh, dof=layout.dof, inputs=layout.inputs,
                         n=layout.n, p=layout.p, m=layout.m, method="formal", values=values,
-                        vehicle=vehicle)
+                        vehicle=vehicle, F=F, definitions=definitions)
 
 
 _CACHE = "_formal_matrices"
@@ -353,7 +353,7 @@ def _masses(par: Parameters) -> list[Any]:
 
 
 def _fill(layout: _Layout, par: Parameters) -> tuple[np.ndarray, ...]:
-    """M, B, C, Kh, Bh of a vehicle from its topology's layout and its numbers `par`.
+    """M, B, C, Kh, Bh and F of a vehicle from its topology's layout and its numbers `par`.
 
     Each member the layout places is one triple (element, flat position,
     factor); ``rates[0, e]`` is element e's spring (N/m) and ``rates[1, e]``
@@ -374,12 +374,35 @@ def _fill(layout: _Layout, par: Parameters) -> tuple[np.ndarray, ...]:
     else:
         levers = np.array(_levers(par), dtype=float)
         factor = layout.sign * levers[layout.i] * levers[layout.j]
-        # members[e, pos]: element e's factors at pos, summed from 0.0 (np.add.at onto zeros)
-        members = np.bincount(layout.c_flat, factor[:split], minlength=count * N * N)
-        road = np.bincount(layout.road_flat, factor[split:], minlength=count * N * k)
-        C, B = rates @ members.reshape(count, N * N)
-        Kh, Bh = rates @ road.reshape(count, N * k)
-    return M, B.reshape(N, N), C.reshape(N, N), Kh.reshape(N, k), Bh.reshape(N, k)
+        # each entry is the sum of its members, rate x factor (O(members) memory)
+        c_f, road_f = factor[:split], factor[split:]
+        C, B = (np.bincount(layout.c_pos, r[layout.c_elem] * c_f, minlength=N * N)
+                for r in rates)
+        Kh, Bh = (np.bincount(layout.road_pos, r[layout.road_elem] * road_f, minlength=N * k)
+                  for r in rates)
+    F = np.array(_loads(par), dtype=dtype)
+    return M, B.reshape(N, N), C.reshape(N, N), Kh.reshape(N, k), Bh.reshape(N, k), F
+
+
+def _loads(par: Parameters) -> list[Any]:
+    """The load vector F of the weights, block by block: ``[f1; f2; f3]``.
+
+    Gravity g acts at every mass's CG: ``f1`` is ``-g m_i`` in the z row of
+    each added mass (0 in its roll and pitch rows: its CG is its point of
+    reference), ``f2 = [-g M, 0, 0]`` (plane ``[-g M, 0]``: the body CG is the
+    origin, so its weight has no moment), ``f3 = -g mu_j`` per wheel.  In the
+    reduced model there is no f3: the wheels' weight is not in the model.
+    """
+    g = par.g
+    rows: list[Any] = []
+    for am in par.added:
+        rows += [-g * am.m] if am.kind == "one_point" else [-g * am.m] + [0] * (
+            2 if par.spatial else 1)
+    rows += [-g * par.M] + [0] * (2 if par.spatial else 1)
+    if par.unsprung:
+        per_axle = 2 if par.spatial else 1
+        rows += [-g * a.mu for a in par.axles for _ in range(per_axle)]
+    return rows
 
 
 def _factor_terms(levers: list, layout: _Layout) -> list[list[tuple]]:
@@ -431,5 +454,7 @@ def _sums(rates: np.ndarray, triples, length: int) -> tuple[np.ndarray, np.ndarr
 def _to_sympy(a: np.ndarray):
     import sympy
 
+    if a.ndim == 1:
+        return sympy.ImmutableMatrix(len(a), 1, [sympy.S(x) for x in a])
     rows, cols = a.shape
     return sympy.ImmutableMatrix(rows, cols, list(a.ravel()))

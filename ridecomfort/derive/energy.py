@@ -1,39 +1,98 @@
-"""The vehicle's energies T, Pi, R (CONTRACT.md section 5) and the equations they give.
+"""The energy side: T, Pi, R written from the vehicle's physical elements, then Lagrange.
 
-This is the energy side of the cross-check: it shares only the vehicle
-description (:mod:`ridecomfort.model.vehicle`, :mod:`ridecomfort.derive.parameters`) with
-the formal block assembly, and writes no matrix entry itself.  The energies
-are written straight from the physics and handed to :func:`lagrange.derive`,
-which applies Lagrange's equation
+This side shares only the vehicle description with the formal block
+assembly: the numbers as the file gives them (a spring at its own axis, its
+lever ratio, the tire, the positions; :mod:`ridecomfort.model.vehicle`), in
+symbolic mode renamed by :mod:`ridecomfort.model.symbols`.  It computes no
+rate and writes no matrix entry: each element is written as it is built, and
+:func:`lagrange.derive` applies Lagrange's equation
 
     d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0
 
-A body point at (x, y) moves by ``w(x, y) = z - y*roll + x*pitch`` (C-2;
-plane model ``z + x*pitch``), an added multi-point mass i by
-``w_i(dx, dy) = z_i - dy*roll_i + dx*pitch_i``.  With these:
+to the sum of their energies (CONTRACT.md section 5).
 
-- T = 1/2 M z'^2 + 1/2 Ix roll'^2 + 1/2 Iy pitch'^2
-  + sum 1/2 m_i z_i'^2 (+ 1/2 Ixa_i roll_i'^2 + 1/2 Iya_i pitch_i'^2) + sum 1/2 mu_j zw_j'^2
-- one-point mass i at (eX, eY): Pi = 1/2 cc (z_i - w(eX, eY))^2, R = 1/2 bc (z_i' - w'(eX, eY))^2
-- multi-point mass i, mount k: Pi = 1/2 cc_k (w_i(dx, dy) - w(eX + dx, eY + dy))^2, R likewise
-- wheel at (x_j, +-b_j) with unsprung mass: Pi = 1/2 c (zw - w)^2 + 1/2 cg (zw - h)^2,
-  R = 1/2 k (zw' - w')^2 + 1/2 kg (zw' - h')^2
-- wheel, reduced model (paper eq. 1, c = c_Sigma): Pi = 1/2 c (w - h)^2, R = 1/2 k (w' - h')^2
+Kinematics.  A point at (x, y) of a rigid body with bounce z, roll phi and
+pitch theta rises by ``w = z - y*phi + x*theta`` (C-2; plane model
+``z + x*theta``).  With ``kinematics="exact"`` the body is turned by true
+rotations, roll about x and then pitch about y, so the point rises by
+``w = z + x sin(theta) - y sin(phi) cos(theta)``, and the equations are the
+linearisation (:func:`lagrange.linearize`) about the rest state, which must
+give the same matrices (a test).
 
-Parameters are those of :func:`ridecomfort.derive.parameters.parameters` (lever
-ratios and eq. (1) already applied); zero dampers are left out.
+Elements (:class:`Element`), each with its energy:
+
+- a mass: ``T = 1/2 m z'^2`` (+ ``1/2 I phi'^2 + 1/2 I theta'^2``) and its
+  weight ``Pi = m g z`` (z of its CG; g from the file, 0 for none);
+- a one-point added mass's spring from its CG to the body point below,
+  ``Pi = 1/2 cc (w - z_i)^2``, ``R = 1/2 bc (w' - z_i')^2``; a mount of a
+  multi-point mass between its own point and the body point under it
+  (each written as its compression: positive when the mass moves down);
+- a suspension spring on the lever of the paper's Fig. 3b: an arm pivoted on
+  the body at the wheel's body point, the wheel at length L along it, the
+  spring at l.  A wheel travel u = z_w - w turns the arm by u/L (small
+  angles), so the spring, at l, is compressed by ``(l/L) u``:
+  ``Pi = 1/2 c_r ((l/L)(z_w - w))^2``; the damper at its own l_k likewise,
+  ``R = 1/2 k_r ((l_k/L)(z_w' - w'))^2``.  The rate at the wheel is not
+  written anywhere: it is the coefficient Lagrange's equation finds;
+- the tire between the wheel and the road, ``Pi = 1/2 c_g (z_w - h)^2``,
+  ``R = 1/2 k_g (z_w' - h')^2``;
+- reduced model (no unsprung masses): the same lever spring between the body
+  point and a wheel node y that has no mass and no damper, and the tire from
+  y to the road, ``Pi = 1/2 c_r ((l/L)(y - w))^2 + 1/2 c_g (y - h)^2``; the
+  node is eliminated by static condensation (``massless`` in
+  :func:`lagrange.derive`), which is where the paper's eq. (1) comes from.
+  The damper acts from the body point, through its lever, straight to the
+  road, ``R = 1/2 k_r ((l_k/L)(h' - w'))^2``, as in the paper's model; a
+  rigid tire (``tire = inf``) puts the node on the road:
+  ``Pi = 1/2 c_r ((l/L)(h - w))^2``.
+
+A wheel of axle j sits at x_j and, in the spatial model, at y = +b_j (left)
+and y = -b_j (right), y pointing to the left (CONTRACT.md section 2).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..model.symbols import symbolic_vehicle
 from ..model.system import LinearSystem
 from ..model.vehicle import Vehicle
-from .parameters import parameters
 
-__all__ = ["Energies", "energies", "derive_system", "equations"]
+__all__ = ["Element", "Energies", "energies", "derive_system", "equations", "KINEMATICS"]
+
+#: How body points move: small angles (C-2), or true rotations linearised.
+KINEMATICS = ("small", "exact")
+
+
+@dataclass(frozen=True)
+class Element:
+    """One physical element and what it contributes to the energies.
+
+    Attributes
+    ----------
+    label : str
+        Where it is: ``"axle 2 left suspension spring"``, ``"tire w2L"``, ...
+    kind : {"spring", "damper"}
+    wheel : str or None
+        The wheel it belongs to (``"w2L"``), for tires and suspension elements.
+    role : str
+        ``"suspension"``, ``"tire"``, ``"seat"`` (a one-point mass's spring),
+        ``"mount"``.
+    rate : number or sympy expression
+        Its stiffness (N/m) or damping (N s/m) at its own axis.
+    deflection : sympy expression
+        Its compression (spring) or compression rate (damper) in the state
+        variables, positive when it shortens: Pi gets ``1/2 rate deflection**2``.
+    """
+
+    label: str
+    kind: str
+    wheel: str | None
+    role: str
+    rate: Any
+    deflection: Any
 
 
 @dataclass(frozen=True)
@@ -45,16 +104,25 @@ class Energies:
     T : sympy expression, J
         Kinetic energy, in the rates ``qdot``.
     Pi : sympy expression, J
-        Potential energy of the springs and tires, in ``q`` and the road heights ``h``.
+        Potential energy of the springs, tires and weights, in ``q`` and ``h``.
     R : sympy expression, W
-        Rayleigh dissipation function (half the dissipated power), in ``qdot`` and ``hdot``.
+        Rayleigh dissipation function (half the dissipated power), in ``qdot``
+        and ``hdot``.
     q, qdot : tuple of sympy.Symbol
-        Coordinates named as the vehicle's DOF (``body.z``, ...), CONTRACT.md section 4
-        order, and their rates (``body.z'``, ...).
+        Coordinates named as the vehicle's DOF (``body.z``, ...), CONTRACT.md
+        section 4 order, then the massless wheel nodes of a reduced model
+        (``w1L.z``, ...), and their rates (``body.z'``, ...).
     h, hdot : tuple of sympy.Symbol
-        Road heights under the wheels (``h1L``, ...) and their rates (``h1L'``, ...).
+        Road heights under the wheels (``h1L``, ...) and their rates.
+    massless : tuple of sympy.Symbol
+        The wheel nodes of a reduced model with finite tires (eliminated).
+    elements : tuple of Element
+        The springs and dampers the energies are made of (``Pi`` and ``R``
+        are their sums, plus the weights).
     values : dict of sympy.Symbol to float
         The vehicle's number for each parameter symbol (empty when numeric).
+    kinematics : str
+        ``"small"`` or ``"exact"`` (module docstring).
     """
 
     T: Any
@@ -64,18 +132,24 @@ class Energies:
     qdot: tuple
     h: tuple
     hdot: tuple
+    massless: tuple = ()
+    elements: tuple[Element, ...] = ()
     values: dict = field(default_factory=dict, repr=False)
+    kinematics: str = "small"
 
 
-def energies(vehicle: Vehicle, *, symbolic: bool = False) -> Energies:
-    """T, Pi and R of a vehicle, written from CONTRACT.md section 5.
+def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "small") -> Energies:
+    """T, Pi and R of a vehicle, written from its elements (module docstring).
 
     Parameters
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Write the parameters as the symbols of CONTRACT.md section 6 (default
-        False: numbers, SI units).
+        Write the numbers of the file as the description's symbols
+        (:mod:`ridecomfort.model.symbols`; default False: numbers, SI units).
+    kinematics : {"small", "exact"}, optional
+        Body points by the small-angle rule C-2 (default), or by true
+        rotations (to be linearised; :func:`derive_system` does it).
 
     Returns
     -------
@@ -83,87 +157,141 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False) -> Energies:
     """
     import sympy
 
-    P = parameters(vehicle, symbolic=symbolic)
-    half = sympy.Rational(1, 2) if symbolic else 0.5
-    spatial = P.spatial
-    q = tuple(sympy.Symbol(name) for name in vehicle.dof)
-    qdot = tuple(sympy.Symbol(f"{name}'") for name in vehicle.dof)
-    h = tuple(sympy.Symbol(name) for name in vehicle.inputs)
-    hdot = tuple(sympy.Symbol(f"{name}'") for name in vehicle.inputs)
-    pos = dict(zip(vehicle.dof, q, strict=True))
-    vel = dict(zip(vehicle.dof, qdot, strict=True))
+    from ..exceptions import InputError
+
+    if kinematics not in KINEMATICS:
+        raise InputError(f"kinematics: expected one of {', '.join(KINEMATICS)}, "
+                         f"got {kinematics!r}")
+    if symbolic:
+        v, values = symbolic_vehicle(vehicle)
+        half = sympy.Rational(1, 2)
+    else:
+        v, values, half = vehicle, {}, 0.5
+    spatial = v.model == "spatial"
+    exact = kinematics == "exact"
+    nodes = [] if v.unsprung else [
+        f"w{j}{side}.z" for j, a in enumerate(v.axles, start=1)
+        for side in (("L", "R") if spatial else ("",)) if not _rigid(a.tire)]
+    names = list(vehicle.dof) + nodes
+    q = tuple(sympy.Symbol(n) for n in names)
+    qdot = tuple(sympy.Symbol(f"{n}'") for n in names)
+    h = tuple(sympy.Symbol(n) for n in vehicle.inputs)
+    hdot = tuple(sympy.Symbol(f"{n}'") for n in vehicle.inputs)
+    pos = dict(zip(names, q, strict=True))
+    vel = dict(zip(names, qdot, strict=True))
     T: list = []
     Pi: list = []
     R: list = []
+    elements: list[Element] = []
 
-    def point(x_of: dict, prefix: str, x: Any, y: Any) -> Any:
-        """Vertical motion (or its rate) of the point (x, y) of a rigid body."""
-        out = x_of[f"{prefix}.z"] + x * x_of[f"{prefix}.pitch"]
-        if spatial:
-            out = out - y * x_of[f"{prefix}.roll"]
-        return out
+    def point(body: str, x: Any, y: Any) -> tuple[Any, Any]:
+        """Rise of the point (x, y) of a rigid body, and its rate (C-2, or exact)."""
+        z, zd = pos[f"{body}.z"], vel[f"{body}.z"]
+        th, thd = pos[f"{body}.pitch"], vel[f"{body}.pitch"]
+        ph, phd = (pos[f"{body}.roll"], vel[f"{body}.roll"]) if spatial else (0, 0)
+        yy = y if spatial else 0
+        if not exact:
+            return z + x * th - yy * ph, zd + x * thd - yy * phd
+        rise = z + x * sympy.sin(th) - yy * sympy.sin(ph) * sympy.cos(th)
+        rate = (zd + x * sympy.cos(th) * thd - yy * sympy.cos(ph) * sympy.cos(th) * phd
+                + yy * sympy.sin(ph) * sympy.sin(th) * thd)
+        return rise, rate
 
-    def spring(c: Any, k: Any, d: Any, dv: Any) -> None:
-        """A spring c and damper k across a deflection d (rate dv)."""
+    def mass(dof: str, m: Any, roll: Any = None, pitch: Any = None) -> None:
+        T.append(half * m * vel[f"{dof}.z"] ** 2)
+        if roll is not None and spatial:
+            T.append(half * roll * vel[f"{dof}.roll"] ** 2)
+        if pitch is not None:
+            T.append(half * pitch * vel[f"{dof}.pitch"] ** 2)
+        if v.gravity != 0:
+            Pi.append(v.gravity * m * pos[f"{dof}.z"])       # its weight: m g z of its CG
+
+    def spring(label: str, role: str, wheel: str | None, c: Any, d: Any) -> None:
         Pi.append(half * c * d**2)
-        if k != 0:
-            R.append(half * k * dv**2)
+        elements.append(Element(label, "spring", wheel, role, c, d))
 
-    T.append(half * P.M * vel["body.z"] ** 2)
-    if spatial:
-        T.append(half * P.Ix * vel["body.roll"] ** 2)
-    T.append(half * P.Iy * vel["body.pitch"] ** 2)
+    def damper(label: str, role: str, wheel: str | None, k: Any, dv: Any) -> None:
+        if k == 0:
+            return                                           # no damper
+        R.append(half * k * dv**2)
+        elements.append(Element(label, "damper", wheel, role, k, dv))
 
-    for i, a in enumerate(P.added, start=1):
-        name = f"a{i}"
-        T.append(half * a.m * vel[f"{name}.z"] ** 2)
-        if a.kind == "one_point":
-            spring(a.cc, a.bc,
-                   pos[f"{name}.z"] - point(pos, "body", a.eX, a.eY),
-                   vel[f"{name}.z"] - point(vel, "body", a.eX, a.eY))
+    mass("body", v.body.mass, v.body.roll_inertia, v.body.pitch_inertia)
+
+    for i, am in enumerate(v.added_masses, start=1):
+        a = f"a{i}"
+        if am.kind == "one_point":
+            mass(a, am.mass)
+            w, wd = point("body", am.x, am.y)
+            # the mass sits on its spring: compressed when it moves down relative to the body
+            spring(f"added mass {i} spring", "seat", None, am.spring, w - pos[f"{a}.z"])
+            damper(f"added mass {i} damper", "seat", None, am.damper, wd - vel[f"{a}.z"])
             continue
-        if spatial:
-            T.append(half * a.Ixa * vel[f"{name}.roll"] ** 2)
-        T.append(half * a.Iya * vel[f"{name}.pitch"] ** 2)
-        for mt in a.mounts:
-            bx = a.eX + mt.dx
-            by = a.eY + mt.dy if spatial else None
-            spring(mt.cc, mt.bc,
-                   point(pos, name, mt.dx, mt.dy) - point(pos, "body", bx, by),
-                   point(vel, name, mt.dx, mt.dy) - point(vel, "body", bx, by))
+        mass(a, am.mass, am.roll_inertia, am.pitch_inertia)
+        for k, mt in enumerate(am.mounts, start=1):
+            own, own_d = point(a, mt.dx, mt.dy)
+            bx, by = am.x + mt.dx, (am.y + mt.dy) if spatial else None
+            w, wd = point("body", bx, by)
+            spring(f"added mass {i} mount {k} spring", "mount", None, mt.spring, w - own)
+            damper(f"added mass {i} mount {k} damper", "mount", None, mt.damper, wd - own_d)
 
-    for j, ax in enumerate(P.axles, start=1):
-        sides = (("L", ax.b), ("R", -ax.b)) if spatial else (("", None),)
+    for j, ax in enumerate(v.axles, start=1):
+        sides = (("L", ax.half_track), ("R", -ax.half_track)) if spatial else (("", None),)
         for side, y in sides:
-            road, road_rate = _road(h, hdot, vehicle, f"h{j}{side}")
-            w, wv = point(pos, "body", ax.x, y), point(vel, "body", ax.x, y)
-            if not P.unsprung:
-                spring(ax.c, ax.k, w - road, wv - road_rate)
+            wheel = f"w{j}{side}"
+            where = f"axle {j}" + {"L": " left", "R": " right", "": ""}[side]
+            road = h[vehicle.inputs.index(f"h{j}{side}")]
+            road_d = hdot[vehicle.inputs.index(f"h{j}{side}")]
+            w, wd = point("body", ax.x, y)
+            if v.unsprung:
+                zw, zwd = pos[f"{wheel}.z"], vel[f"{wheel}.z"]
+                mass(wheel, ax.unsprung_mass)
+                # the lever of Fig. 3b: the spring at l sees (l/L) of the wheel travel
+                spring(f"{where} suspension spring", "suspension", wheel, ax.spring,
+                       ax.lever_ratio * (zw - w))
+                damper(f"{where} suspension damper", "suspension", wheel, ax.damper,
+                       ax.damper_lever_ratio * (zwd - wd))
+                spring(f"{where} tire", "tire", wheel, ax.tire, road - zw)
+                damper(f"{where} tire damping", "tire", wheel, ax.tire_damping, road_d - zwd)
                 continue
-            zw, zwv = pos[f"w{j}{side}.z"], vel[f"w{j}{side}.z"]
-            T.append(half * ax.mu * zwv**2)
-            spring(ax.c, ax.k, zw - w, zwv - wv)
-            spring(ax.cg, ax.kg, zw - road, zwv - road_rate)
+            # reduced model: a massless wheel node y between the spring's lever and the tire
+            node = road if _rigid(ax.tire) else pos[f"{wheel}.z"]
+            spring(f"{where} suspension spring", "suspension", wheel, ax.spring,
+                   ax.lever_ratio * (node - w))
+            if not _rigid(ax.tire):
+                spring(f"{where} tire", "tire", wheel, ax.tire, road - node)
+            damper(f"{where} suspension damper", "suspension", wheel, ax.damper,
+                   ax.damper_lever_ratio * (road_d - wd))
 
+    massless = tuple(pos[n] for n in nodes)
     return Energies(sympy.Add(*T), sympy.Add(*Pi), sympy.Add(*R), q, qdot, h, hdot,
-                    dict(P.values))
+                    massless, tuple(elements), dict(values), kinematics)
 
 
-def _road(h: tuple, hdot: tuple, vehicle: Vehicle, name: str) -> tuple:
-    """The road height symbol called `name` and its rate."""
-    k = vehicle.inputs.index(name)
-    return h[k], hdot[k]
+def _rigid(tire: Any) -> bool:
+    return isinstance(tire, float) and math.isinf(tire)
 
 
-def derive_system(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
-    """``M q'' + B q' + C q = Kh h + Bh h'`` of a vehicle from its energies (Lagrange).
+def _eom(E: Energies):
+    """The linear equations of the energies (linearised for exact kinematics)."""
+    from lagrange import derive, linearize
+
+    how = linearize if E.kinematics == "exact" else derive
+    return how(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot, massless=E.massless or None)
+
+
+def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
+                  kinematics: str = "small") -> LinearSystem:
+    """``M q'' + B q' + C q = F + Kh h + Bh h'`` of a vehicle from its energies (Lagrange).
 
     Parameters
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Entries in the symbols of CONTRACT.md section 6 (sympy ImmutableMatrix)
-        instead of numbers (float ndarray, SI units).  Default False.
+        Entries in the description's symbols (sympy ImmutableMatrix) instead
+        of numbers (float ndarray, SI units).  Default False.
+    kinematics : {"small", "exact"}, optional
+        Body points by C-2, or by true rotations linearised (module docstring).
 
     Returns
     -------
@@ -173,14 +301,13 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
     """
     import numpy as np
 
-    from lagrange import derive
-
-    E = energies(vehicle, symbolic=symbolic)
-    eom = derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
-    mats = {name: getattr(eom, name) for name in ("M", "B", "C", "Kh", "Bh")}
+    E = energies(vehicle, symbolic=symbolic, kinematics=kinematics)
+    eom = _eom(E)
+    mats = {name: getattr(eom, name) for name in ("M", "B", "C", "Kh", "Bh", "F")}
     if not symbolic:
         mats = {name: np.array(mat.tolist(), dtype=float).reshape(mat.shape)
                 for name, mat in mats.items()}
+        mats["F"] = mats["F"].reshape(-1)
     return LinearSystem(**mats, dof=vehicle.dof, inputs=vehicle.inputs, n=vehicle.n,
                         p=vehicle.p, m=vehicle.m, method="lagrange", values=E.values,
                         vehicle=vehicle)
@@ -189,21 +316,18 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False) -> LinearSystem:
 def equations(vehicle: Vehicle, *, symbolic: bool = True) -> tuple:
     """The differential equations of motion, one ``sympy.Eq`` per DOF, in DOF order.
 
-    Each reads ``sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) = sum_k (Kh_ik h_k + Bh_ik h_k')``
-    with the coordinates and road heights as functions of time ``t`` named
-    as the vehicle's DOF and inputs (``body.z(t)``, ``h1L(t)``, ...).
+    Each reads ``sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) = F_i + sum_k (Kh_ik h_k +
+    Bh_ik h_k')`` with the coordinates and road heights as functions of time
+    ``t`` named as the vehicle's DOF and inputs (``body.z(t)``, ``h1L(t)``, ...).
 
     Parameters
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
-        Coefficients in the symbols of CONTRACT.md section 6 (default True) or numbers.
+        Coefficients in the description's symbols (default True) or numbers.
 
     Returns
     -------
     tuple of sympy.Eq, length vehicle.n + vehicle.p + vehicle.m
     """
-    from lagrange import derive
-
-    E = energies(vehicle, symbolic=symbolic)
-    return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot).equations()
+    return _eom(energies(vehicle, symbolic=symbolic)).equations()

@@ -4,8 +4,8 @@ Draws valid descriptions (CONTRACT.md section 3) over the whole class the
 description allows: 2-4 axles (or any range), both models, with and without
 unsprung masses, one-point and multi-point added masses with 2-5 mounts,
 lever ratios, zero and non-zero dampers, rigid and elastic tires in the
-reduced model.  Seeded with :class:`numpy.random.Generator`, so a family is
-reproducible from its seed.
+reduced model, and gravity (standard, other planets', none).  Seeded with
+:class:`numpy.random.Generator`, so a family is reproducible from its seed.
 """
 
 from __future__ import annotations
@@ -106,6 +106,8 @@ def random_vehicle_dict(rng: np.random.Generator, *, axles: tuple[int, int] = (2
     added = [_added(rng, spatial) for _ in range(int(rng.integers(0, max_added + 1)))]
     if added:
         d["added_mass"] = added
+    if rng.random() < 0.3:                  # else the default, standard gravity
+        d["gravity"] = float(rng.choice([0.0, 1.62, 3.71, 9.81]))
     return d
 
 

@@ -1,11 +1,24 @@
-"""The parameters of a vehicle, as numbers or as the symbols of CONTRACT.md section 6.
+"""The formal side's parameters: the paper's rates and symbols, from the description.
 
-This is the description seen element by element (body, axle, added mass,
-mount), with the derived per-wheel rates of section 3 already applied: it is
-what both derivations start from, and it holds no matrix entry.
+The block rules of :mod:`ridecomfort.derive.assembly` are written in the
+paper's quantities, and this module is where they come from.  It holds the
+paper's formulas for them, which the energy side never sees (it writes the
+lever's geometry and the tire in series instead), so the cross-check proves
+these formulas as it proves the block rules:
 
-Symbolic mode keeps the file's topology and replaces every parameter by a
-plain sympy symbol (no assumptions, so ``sympy.Symbol("c1")`` compares equal):
+- the lever rule of the paper's Fig. 3b: a spring c_r at l on an arm whose
+  wheel is at L moves by (l/L) times the wheel, so its rate at the wheel is
+  ``c_w = c_r (l/L)²``, and likewise ``k_w = k_r (l_k/L)²`` for the damper;
+- the paper's eq. (1): in the reduced model the suspension spring in series
+  with the tire, ``c_Σ = c_g c_w / (c_g + c_w)`` (Fig. 3a), which with the
+  lever is ``c_g c_r l² / (c_g L² + c_r l²)`` (Fig. 3b); a rigid tire gives
+  ``c_Σ = c_w``;
+- the axle positions as the paper writes them, ``a_j`` ahead of the CG and
+  ``-a_j`` behind it (a_j > 0), and the wheels of axle j at ``y = ±b_j``
+  (left +, as y points to the left).
+
+Symbolic mode replaces every parameter by the paper's symbol (CONTRACT.md
+section 6; plain sympy symbols, so ``sympy.Symbol("c1")`` compares equal):
 
 ============================  =========================================
 parameter                     symbol
@@ -21,20 +34,57 @@ added mass i                  ``m{i}``, ``Ixa{i}``, ``Iya{i}``
 its position (signed)         ``eX{i}``, ``eY{i}``
 one-point spring, damper      ``cc{i}``, ``bc{i}``
 mount k of mass i             ``dx{i}_{k}``, ``dy{i}_{k}``, ``cc{i}_{k}``, ``bc{i}_{k}``
+gravity                       ``g``
 ============================  =========================================
 
-``j`` is the axle's ``number`` (its position in the list unless the file sets
-it).  A damping of 0 means no damper: it stays 0, not a symbol.
+and :attr:`Parameters.definitions` gives each of them in the description's
+symbols (:mod:`ridecomfort.model.symbols`): ``c1 = cr1*i1**2`` (or eq. 1),
+``a2 = -x2``, ``k1 = i1**2*kr1``, ``M = M``, ...  The symbolic cross-check
+substitutes these definitions into the formal matrices and compares them with
+the energy side's, which is written in the description's symbols: what it
+proves is the block pattern *and* these formulas.  ``j`` is the axle's
+``number``; a damping of 0 means no damper and stays 0.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..model.vehicle import Vehicle
+from ..model.symbols import symbolic_vehicle
+from ..model.vehicle import Axle, Vehicle
 
-__all__ = ["Parameters", "AxleParameters", "AddedParameters", "MountParameters", "parameters"]
+__all__ = ["Parameters", "AxleParameters", "AddedParameters", "MountParameters", "parameters",
+           "wheel_rate", "damper_rate", "series_rate"]
+
+
+def wheel_rate(spring: Any, lever_ratio: Any) -> Any:
+    """The lever rule of the paper's Fig. 3b: ``c_w = c_r (l/L)²``, N/m at the wheel."""
+    return spring * lever_ratio**2
+
+
+def damper_rate(damper: Any, lever_ratio: Any) -> Any:
+    """The same for the damper: ``k_w = k_r (l_k/L)²``, N s/m at the wheel."""
+    return damper * lever_ratio**2
+
+
+def series_rate(wheel: Any, tire: Any) -> Any:
+    """Paper eq. (1): the wheel rate in series with the tire, ``c_Σ = c_g c_w / (c_g + c_w)``.
+
+    A rigid tire (``tire = inf``) gives ``c_Σ = c_w``.
+    """
+    if isinstance(tire, float) and math.isinf(tire):
+        return wheel
+    return tire * wheel / (tire + wheel)
+
+
+def _axle_rates(a: Axle, unsprung: bool) -> tuple[Any, Any]:
+    """(c, k) of one axle per wheel: wheel rates (eq. 1 in the reduced model)."""
+    c = wheel_rate(a.spring, a.lever_ratio)
+    if not unsprung:
+        c = series_rate(c, a.tire)
+    return c, damper_rate(a.damper, a.damper_lever_ratio)
 
 
 @dataclass(frozen=True)
@@ -85,16 +135,24 @@ class AddedParameters:
 
 @dataclass(frozen=True)
 class Parameters:
-    """All of a vehicle's parameters.
+    """All of a vehicle's parameters, as the formal side uses them.
 
     Attributes
     ----------
     M, Ix, Iy : body mass (kg) and inertias (kg m²); Ix None in the plane model.
+    g : gravity, m/s².
     axles : tuple of AxleParameters
     added : tuple of AddedParameters
-    spatial, unsprung : bool
+    spatial, unsprung, symbolic : bool
     values : dict of sympy.Symbol to float
         The vehicle's number for each symbol (empty in numeric mode).
+    definitions : dict of sympy.Symbol to sympy expression
+        Each symbol in the description's symbols (module docstring; empty
+        in numeric mode).
+    sources : dict of sympy.Symbol to sympy.Symbol
+        For each symbol, the one of the description's it stands for: ``c1``
+        the spring ``cr1``, ``k1`` the damper ``kr1``, ``a2`` the position
+        ``x2``, ``M`` itself (so the definitions can be solved for them).
     """
 
     M: Any
@@ -106,10 +164,13 @@ class Parameters:
     unsprung: bool
     symbolic: bool
     values: dict = field(default_factory=dict)
+    definitions: dict = field(default_factory=dict)
+    g: Any = 0.0
+    sources: dict = field(default_factory=dict)
 
 
 def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
-    """The vehicle's parameters, as numbers or as the symbols of CONTRACT.md section 6.
+    """The vehicle's parameters, as numbers or as the paper's symbols.
 
     Parameters
     ----------
@@ -123,60 +184,77 @@ def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
     """
     spatial, unsprung = vehicle.spatial, vehicle.unsprung
     values: dict = {}
+    definitions: dict = {}
+    sources: dict = {}
     if symbolic:
         import sympy
 
-        def sym(name: str, value: float, sign: float = 1.0):
+        raw, _ = symbolic_vehicle(vehicle)
+
+        def sym(name: str, value: float, definition: Any, sign: float = 1.0,
+                source: Any = None):
             s = sympy.Symbol(name)
             values[s] = value
+            definitions[s] = sympy.S(definition)
+            sources[s] = sympy.S(definition if source is None else source)
             return -s if sign < 0 else s
 
-        def opt(name: str, value: float):
-            return sym(name, value) if value != 0 else 0
+        def opt(name: str, value: float, definition: Any, source: Any = None):
+            return sym(name, value, definition, source=source) if value != 0 else 0
     else:
-        def sym(name: str, value: float, sign: float = 1.0):
+        raw = vehicle
+
+        def sym(name: str, value: float, definition: Any, sign: float = 1.0,
+                source: Any = None):
             return -value if sign < 0 else value
 
-        def opt(name: str, value: float):
+        def opt(name: str, value: float, definition: Any, source: Any = None):
             return value
 
-    body = vehicle.body
-    M = sym("M", body.mass)
-    Ix = sym("Ix", body.roll_inertia) if spatial else None
-    Iy = sym("Iy", body.pitch_inertia)
+    body, rbody = vehicle.body, raw.body
+    M = sym("M", body.mass, rbody.mass)
+    Ix = sym("Ix", body.roll_inertia, rbody.roll_inertia) if spatial else None
+    Iy = sym("Iy", body.pitch_inertia, rbody.pitch_inertia)
+    g = opt("g", vehicle.gravity, raw.gravity)
 
     axles = []
-    for a in vehicle.axles:
+    for a, r in zip(vehicle.axles, raw.axles, strict=True):
         j = a.number
-        x = sym(f"a{j}", abs(a.x), -1.0) if a.x < 0 else sym(f"a{j}", a.x)
-        b = sym(f"b{j}", a.half_track) if spatial else None
-        c = sym(f"c{j}", a.wheel_spring if unsprung else a.series_spring)
-        k = opt(f"k{j}", a.wheel_damper)
-        cg = sym(f"cg{j}", a.tire) if unsprung else None
-        kg = opt(f"kg{j}", a.tire_damping) if unsprung else None
-        mu = sym(f"mu{j}", a.unsprung_mass) if unsprung else None
+        # the paper's a_j > 0: x = a_j ahead of the CG, x = -a_j behind it
+        x = sym(f"a{j}", -a.x, -r.x, -1.0, r.x) if a.x < 0 else sym(f"a{j}", a.x, r.x)
+        b = sym(f"b{j}", a.half_track, r.half_track) if spatial else None
+        c, k = _axle_rates(a, unsprung)
+        c_def, k_def = _axle_rates(r, unsprung)
+        c = sym(f"c{j}", c, c_def, source=r.spring)
+        k = opt(f"k{j}", k, k_def, source=r.damper)
+        cg = sym(f"cg{j}", a.tire, r.tire) if unsprung else None
+        kg = opt(f"kg{j}", a.tire_damping, r.tire_damping) if unsprung else None
+        mu = sym(f"mu{j}", a.unsprung_mass, r.unsprung_mass) if unsprung else None
         axles.append(AxleParameters(x, b, c, k, cg, kg, mu))
 
     added = []
-    for i, am in enumerate(vehicle.added_masses, start=1):
-        m = sym(f"m{i}", am.mass)
-        eX = sym(f"eX{i}", am.x)
-        eY = sym(f"eY{i}", am.y) if spatial else None
+    for i, (am, r) in enumerate(zip(vehicle.added_masses, raw.added_masses, strict=True),
+                                start=1):
+        m = sym(f"m{i}", am.mass, r.mass)
+        eX = sym(f"eX{i}", am.x, r.x)
+        eY = sym(f"eY{i}", am.y, r.y) if spatial else None
         if am.kind == "one_point":
             added.append(AddedParameters(am.kind, m, None, None, eX, eY,
-                                         sym(f"cc{i}", am.spring), opt(f"bc{i}", am.damper), ()))
+                                         sym(f"cc{i}", am.spring, r.spring),
+                                         opt(f"bc{i}", am.damper, r.damper), ()))
             continue
-        Ixa = sym(f"Ixa{i}", am.roll_inertia) if spatial else None
-        Iya = sym(f"Iya{i}", am.pitch_inertia)
+        Ixa = sym(f"Ixa{i}", am.roll_inertia, r.roll_inertia) if spatial else None
+        Iya = sym(f"Iya{i}", am.pitch_inertia, r.pitch_inertia)
         mounts = tuple(
             MountParameters(
-                sym(f"dx{i}_{k}", mt.dx),
-                sym(f"dy{i}_{k}", mt.dy) if spatial else None,
-                sym(f"cc{i}_{k}", mt.spring),
-                opt(f"bc{i}_{k}", mt.damper),
+                sym(f"dx{i}_{k}", mt.dx, rm.dx),
+                sym(f"dy{i}_{k}", mt.dy, rm.dy) if spatial else None,
+                sym(f"cc{i}_{k}", mt.spring, rm.spring),
+                opt(f"bc{i}_{k}", mt.damper, rm.damper),
             )
-            for k, mt in enumerate(am.mounts, start=1)
+            for k, (mt, rm) in enumerate(zip(am.mounts, r.mounts, strict=True), start=1)
         )
         added.append(AddedParameters(am.kind, m, Ixa, Iya, eX, eY, None, None, mounts))
 
-    return Parameters(M, Ix, Iy, tuple(axles), tuple(added), spatial, unsprung, symbolic, values)
+    return Parameters(M, Ix, Iy, tuple(axles), tuple(added), spatial, unsprung, symbolic,
+                      values, definitions, g, sources)

@@ -1,4 +1,4 @@
-"""The linear system M q'' + B q' + C q = Kh h + Bh h' (C-1)."""
+"""The linear system M q'' + B q' + C q = F + Kh h + Bh h' (C-1)."""
 
 from __future__ import annotations
 
@@ -13,12 +13,14 @@ __all__ = ["LinearSystem", "BLOCK_INDEX_NAMES"]
 #: The paper's submatrix indices: 1 added masses, 2 main body, 3 wheels.
 BLOCK_INDEX_NAMES = {1: "added masses", 2: "body", 3: "wheels"}
 
-_MATRICES = ("M", "B", "C", "Kh", "Bh")
+#: The coefficient matrices, in the order of C-1.
+MATRIX_NAMES = ("M", "B", "C", "Kh", "Bh")
+_MATRICES = MATRIX_NAMES
 
 
 @dataclass(frozen=True, eq=False)
 class LinearSystem:
-    """Coefficient matrices of ``M q'' + B q' + C q = Kh h + Bh h'``.
+    """Coefficient matrices of ``M q'' + B q' + C q = F + Kh h + Bh h'``.
 
     Parameters
     ----------
@@ -45,6 +47,13 @@ class LinearSystem:
     vehicle : Vehicle or None
         The description the system was built from: the axle positions and
         wheel sides that road inputs need (wheelbase delay, tracks).
+    F : ndarray, shape (n_dof,), or sympy.ImmutableMatrix, shape (n_dof, 1); N, N m
+        The constant load: the weights (gravity).  Zeros when not given.
+        The responses are motions about the static equilibrium ``C q_s = F``
+        (:mod:`ridecomfort.dynamics.static`), so only the static state uses it.
+    definitions : dict of sympy.Symbol to sympy expression
+        A formal system's symbols in the description's symbols (the paper's
+        formulas: ``c1 = cr1*i1**2``), :mod:`ridecomfort.derive.parameters`.
     """
 
     M: Any
@@ -60,6 +69,19 @@ class LinearSystem:
     method: str = "formal"
     values: Mapping[Any, float] = field(default_factory=dict, repr=False)
     vehicle: Any = field(default=None, repr=False)
+    F: Any = None
+    definitions: Mapping[Any, Any] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self):
+        if self.F is None:
+            n = len(self.dof)
+            if isinstance(self.M, np.ndarray):
+                zero = np.zeros(n)
+            else:
+                import sympy
+
+                zero = sympy.zeros(n, 1).as_immutable()
+            object.__setattr__(self, "F", zero)
 
     @property
     def n_dof(self) -> int:
@@ -128,12 +150,12 @@ class LinearSystem:
         vals = dict(self.values if values is None else values)
         subs = {(sympy.Symbol(k) if isinstance(k, str) else k): float(v) for k, v in vals.items()}
         out = {}
-        for name in _MATRICES:
+        for name in (*_MATRICES, "F"):
             mat = getattr(self, name)
             f = sympy.lambdify(list(subs), mat, modules="numpy")
             arr = np.asarray(f(*subs.values()), dtype=float).reshape(mat.shape)
-            out[name] = arr
-        return replace(self, **out, values={})
+            out[name] = arr.reshape(-1) if name == "F" else arr
+        return replace(self, **out, values={}, definitions={})
 
     def _repr_latex_(self) -> str:
         """M, B, C, Kh, Bh as one ``$$ ... $$`` display (Jupyter, nbconvert)."""

@@ -965,7 +965,7 @@ class _Checker:
         report = compare(self.f, self.d)
         if report.agree:
             return ClaimResult("formal_derived", "PASS", f"{sum(report.compared.values())} "
-                               "entries of M, B, C, Kh, Bh agree exactly")
+                               "entries of M, B, C, Kh, Bh, F agree exactly")
         m = report.mismatches[0]
         return ClaimResult("formal_derived", "FAIL", f"{len(report.mismatches)} differ, e.g. "
                            f"{m.matrix}[{m.row}, {m.col}] formal {m.formal}, derived {m.derived}")
@@ -1071,7 +1071,9 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
         A range or an option out of bounds.
     """
     from ..derive.assembly import assemble
+    from ..derive.crosscheck import in_paper_symbols
     from ..derive.energy import derive_system
+    from ..derive.parameters import parameters
 
     lo_a, hi_a = axles
     lo_m, hi_m = added
@@ -1096,8 +1098,10 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
         recipe = {**r, "kind": kind, "model": model, "index": index}
         v = generic_vehicle(r["axles"], r["added"], kind=kind, unsprung=r["unsprung"],
                             model=model)
-        derived = derive_system(v, symbolic=True)
         formal = assemble(v, symbolic=True)
+        # the energies' matrices, written in the paper's symbols (c_j = c_Sigma of eq. 1, ...)
+        derived = in_paper_symbols(derive_system(v, symbolic=True),
+                                   parameters(v, symbolic=True))
         el = r["element"]
         checker = _Checker(v, derived, formal, recipe, previous, el)
         changes, new_dof, new_inputs, renamed = (), (), (), ()

@@ -460,13 +460,12 @@ def reading(printed, derived, *, partial: bool = False) -> str:
 def _compare_matrix(spec: dict[str, Any], data: dict, cache: dict) -> PrintedMatrix:
     import sympy
 
-    from ..derive.energy import derive_system
     from .explain import symbol_table
 
     key = spec["vehicle"]
     if key not in cache:
         v = paper_vehicle(key, data)
-        cache[key] = (v, derive_system(v, symbolic=True), {str(s) for s in symbol_table(v)})
+        cache[key] = (v, _derived(v), {str(s) for s in symbol_table(v)})
     v, system, allowed = cache[key]
     block = spec.get("block")
     if block:
@@ -511,13 +510,20 @@ def _compare_matrix(spec: dict[str, Any], data: dict, cache: dict) -> PrintedMat
                          block, tuple(rows), tuple(cols), tuple(entries), spec.get("note", ""))
 
 
-def _compare_sizes(spec: dict[str, Any], data: dict, cache: dict) -> tuple[SizeEntry, ...]:
+def _derived(v: Vehicle):
+    """The energy side's matrices in the paper's symbols (its vehicles: no levers, rigid tires)."""
+    from ..derive.crosscheck import in_paper_symbols
     from ..derive.energy import derive_system
+    from ..derive.parameters import parameters
 
+    return in_paper_symbols(derive_system(v, symbolic=True), parameters(v, symbolic=True))
+
+
+def _compare_sizes(spec: dict[str, Any], data: dict, cache: dict) -> tuple[SizeEntry, ...]:
     key = spec["vehicle"]
     if key not in cache:
         v = paper_vehicle(key, data)
-        cache[key] = (v, derive_system(v, symbolic=True), set())
+        cache[key] = (v, _derived(v), set())
     v, system, _ = cache[key]
     values = {"n": v.n, "m": v.m, "p": v.p}
     for k, x in spec["values"].items():

@@ -1,0 +1,548 @@
+"""The vehicle file's schema: every key, its unit, rule and plausible range, declared once.
+
+The keys of each table (``[body]``, ``[[axle]]``, ``[[added_mass]]``,
+``[[added_mass.mount]]`` and the top level) are listed in :data:`TABLES`
+with the kind of quantity they hold.  A :class:`Quantity` gives the unit
+and the plausible range: wide enough for any road vehicle or test rig,
+narrow enough that no derived quantity (a wheel rate, a stiffness times a
+squared lever, an eigenvalue) overflows or loses every digit.  The parser
+below applies them, and the README's and CONTRACT.md's tables of ranges are
+written from them (a test compares).
+
+Every problem of one description is reported at once, each line starting
+with the key's path, 1-based like the DOF names::
+
+    axle[2].tire: must be > 0, got -3.0
+    body.mass: must be at most 1e+06 kg (plausible range, CONTRACT.md section 3), got 5e+09
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from ..exceptions import VehicleSpecError
+from .vehicle import AddedMass, Axle, Body, Mount, Vehicle
+
+__all__ = ["Quantity", "Key", "TABLES", "QUANTITIES", "LIMITS", "GRAVITY", "parse", "dump_toml"]
+
+MODELS = ("spatial", "plane")
+KINDS = ("one_point", "multi_point")
+#: Standard gravity, m/s² (ISO 80000-3), the default of the ``gravity`` key.
+GRAVITY = 9.80665
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A kind of number in the file: its unit and plausible range.
+
+    Attributes
+    ----------
+    name : str
+        What it is, for the tables of ranges.
+    unit : str
+    low, high : float
+        ``sign == "positive"``: low <= v <= high.  ``"nonneg"``: v == 0 or
+        low <= v <= high.  ``"signed"``: |v| <= high (low unused).
+    sign : {"positive", "nonneg", "signed"}
+    """
+
+    name: str
+    unit: str
+    low: float
+    high: float
+    sign: str
+
+    def range_text(self) -> str:
+        """The range for people: ``1e-03 to 1e+06 kg``, ``0 or 1e-06 to 1e+08 N s/m``."""
+        u = f" {self.unit}" if self.unit else ""
+        if self.sign == "signed":
+            return f"-{self.high:g} to {self.high:g}{u}"
+        if self.sign == "nonneg" and self.low > 0:
+            return f"0 or {self.low:g} to {self.high:g}{u}"
+        return f"{self.low:g} to {self.high:g}{u}"
+
+
+MASS = Quantity("mass", "kg", 1e-3, 1e6, "positive")
+INERTIA = Quantity("moment of inertia", "kg m²", 1e-6, 1e8, "positive")
+POSITION = Quantity("position, offset", "m", 0.0, 100.0, "signed")
+HALF_TRACK = Quantity("half track", "m", 1e-3, 10.0, "positive")
+STIFFNESS = Quantity("spring, tire stiffness", "N/m", 1e-3, 1e10, "positive")
+DAMPING = Quantity("damping", "N s/m", 1e-6, 1e8, "nonneg")
+RATIO = Quantity("lever ratio", "", 1e-3, 1e3, "positive")
+ACCELERATION = Quantity("gravity", "m/s²", 0.0, 100.0, "nonneg")
+#: Every kind of number, in the order of the tables of ranges.
+QUANTITIES = (MASS, INERTIA, POSITION, HALF_TRACK, STIFFNESS, DAMPING, RATIO, ACCELERATION)
+
+#: Counts, with their limits: large enough for a road train or a rig, small
+#: enough that a typo cannot ask for gigabytes.
+LIMITS = {"axle": (2, 100), "added_mass": (0, 100), "mount": (3, 100), "name": (0, 200)}
+
+
+@dataclass(frozen=True)
+class Key:
+    """One key of a table: its quantity (None: not a number) and when it is needed.
+
+    Attributes
+    ----------
+    name : str
+    quantity : Quantity or None
+    needed : str
+        ``"required"``, ``"optional"``, ``"spatial"`` (required in the
+        spatial model, ignored in the plane model), ``"unsprung"`` (required
+        with unsprung masses, ignored without), ``"unsprung optional"``.
+    default : Any
+        The value of an optional key left out (None: see its description).
+    doc : str
+    """
+
+    name: str
+    quantity: Quantity | None
+    needed: str
+    default: Any = None
+    doc: str = ""
+
+
+#: The keys of every table of the file, with their meaning (CONTRACT.md section 3).
+TABLES: Mapping[str, tuple[Key, ...]] = {
+    "": (
+        Key("name", None, "optional", "vehicle", "free text"),
+        Key("model", None, "optional", "spatial",
+            "'spatial' (z, roll, pitch) or 'plane' (z, pitch)"),
+        Key("unsprung", None, "optional", True, "true: a DOF per wheel; false: the reduced model"),
+        Key("gravity", ACCELERATION, "optional", GRAVITY, "g, m/s² (0: no weight)"),
+    ),
+    "body": (
+        Key("mass", MASS, "required", doc="main sprung mass, without the added masses"),
+        Key("roll_inertia", INERTIA, "spatial", doc="about x through the CG"),
+        Key("pitch_inertia", INERTIA, "required", doc="about y through the CG"),
+    ),
+    "axle": (
+        Key("x", POSITION, "required", doc="ahead of the body CG (negative: behind)"),
+        Key("half_track", HALF_TRACK, "spatial", doc="centre plane to each wheel"),
+        Key("spring", STIFFNESS, "required", doc="suspension spring c_r per wheel, at its axis"),
+        Key("damper", DAMPING, "optional", 0.0, "per wheel, at its axis"),
+        Key("lever_ratio", RATIO, "optional", 1.0, "l/L of the paper's Fig. 3b, spring"),
+        Key("damper_lever_ratio", RATIO, "optional", None, "l/L for the damper (default: "
+            "lever_ratio)"),
+        Key("tire", STIFFNESS, "optional", math.inf, "c_g per wheel (required with unsprung "
+            "masses; default inf = rigid in the reduced model)"),
+        Key("tire_damping", DAMPING, "unsprung optional", 0.0, "per wheel"),
+        Key("unsprung_mass", MASS, "unsprung", doc="per wheel"),
+        Key("number", None, "optional", None, "the axle's number in symbols (default: its "
+            "position in the list)"),
+    ),
+    "added_mass one_point": (
+        Key("name", None, "optional", None, "free text (default 'added mass i')"),
+        Key("kind", None, "required", doc="'one_point' or 'multi_point'"),
+        Key("mass", MASS, "required"),
+        Key("x", POSITION, "required", doc="e_X of its CG from the body CG"),
+        Key("y", POSITION, "spatial", doc="e_Y of its CG from the body CG"),
+        Key("spring", STIFFNESS, "required", doc="cc_i"),
+        Key("damper", DAMPING, "optional", 0.0, "bc_i"),
+    ),
+    "added_mass multi_point": (
+        Key("name", None, "optional", None, "free text (default 'added mass i')"),
+        Key("kind", None, "required", doc="'one_point' or 'multi_point'"),
+        Key("mass", MASS, "required"),
+        Key("roll_inertia", INERTIA, "spatial"),
+        Key("pitch_inertia", INERTIA, "required"),
+        Key("x", POSITION, "required", doc="e_X of its CG from the body CG"),
+        Key("y", POSITION, "spatial", doc="e_Y of its CG from the body CG"),
+        Key("mount", None, "required",
+            doc="[[added_mass.mount]], 3 or more (plane: 2 distinct dx)"),
+    ),
+    "mount": (
+        Key("dx", POSITION, "required", doc="from the mass's own CG"),
+        Key("dy", POSITION, "spatial", doc="from the mass's own CG"),
+        Key("spring", STIFFNESS, "required"),
+        Key("damper", DAMPING, "optional", 0.0),
+    ),
+}
+
+
+def parse(data: Any) -> Vehicle:
+    """A :class:`Vehicle` from a mapping shaped like the TOML description.
+
+    Raises
+    ------
+    VehicleSpecError
+        Every problem found, each starting with the key's path.
+    """
+    return _Parser().vehicle(data)
+
+
+# -- the parser ----------------------------------------------------------------------
+
+_MISSING = object()
+#: At most this many problems are listed; the count of the rest is given.
+MAX_PROBLEMS = 20
+
+
+def _keys(table: str) -> dict[str, Key]:
+    return {k.name: k for k in TABLES[table]}
+
+
+class _Parser:
+    """Collects every problem of one description, each with its key path."""
+
+    def __init__(self):
+        self.problems: list[str] = []
+
+    def fail(self, path: str, rule: str, value: Any = _MISSING) -> None:
+        if value is _MISSING:
+            self.problems.append(f"{path}: {rule}")
+        else:
+            self.problems.append(f"{path}: {rule}, got {_show(value)}")
+
+    def error(self) -> VehicleSpecError:
+        shown = self.problems[:MAX_PROBLEMS]
+        rest = len(self.problems) - len(shown)
+        if rest:
+            shown.append(f"... and {rest} more problem{'s' if rest > 1 else ''}")
+        return VehicleSpecError(shown)
+
+    def table(self, data: Any, path: str) -> dict | None:
+        if not isinstance(data, Mapping):
+            self.fail(path, "must be a table", data)
+            return None
+        bad = [k for k in data if not isinstance(k, str)]
+        if bad:
+            self.fail(path, "keys must be strings", bad[0])
+            return None
+        return dict(data)
+
+    def keys(self, data: dict, path: str, table: str, spatial: bool, unsprung: bool,
+             note: str = "", extra: tuple[str, ...] = ()) -> None:
+        """Unknown keys are errors; keys of the other model are accepted and ignored."""
+        known = _keys(table)
+        used = [k.name for k in known.values() if self._used(k, spatial, unsprung)] + list(extra)
+        for k in data:
+            if k not in known and k not in extra:
+                where = f"{path}.{k}" if path else k
+                self.fail(where, f"unknown key{note}; expected one of {', '.join(used)}")
+
+    @staticmethod
+    def _used(key: Key, spatial: bool, unsprung: bool) -> bool:
+        if key.needed == "spatial":
+            return spatial
+        if key.needed.startswith("unsprung"):
+            return unsprung
+        return True
+
+    def number(self, data: dict, path: str, table: str, key: str, *, spatial: bool = True,
+               unsprung: bool = True, required: bool | None = None, default: Any = _MISSING,
+               allow_inf: bool = False, why: str = "") -> float | None:
+        """The value of a numeric key, checked against its quantity (None if bad or unused).
+
+        `required` overrides the key's own rule; `default` its default.
+        """
+        spec = _keys(table)[key]
+        q = spec.quantity
+        where = f"{path}.{key}" if path else key
+        if not self._used(spec, spatial, unsprung):
+            return None
+        if key not in data:
+            needed = spec.needed in ("required", "spatial", "unsprung") if required is None \
+                else required
+            if needed:
+                reason = why or {"spatial": "in the spatial model",
+                                 "unsprung": "when unsprung = true"}.get(spec.needed, "")
+                self.fail(where, "required" + (f" {reason}" if reason else ""))
+                return None
+            return spec.default if default is _MISSING else default
+        raw = data[key]
+        if isinstance(raw, bool) or not isinstance(raw, int | float):
+            self.fail(where, "must be a number", raw)
+            return None
+        try:
+            v = float(raw)
+        except OverflowError:
+            self.fail(where, "must be a finite number", raw)
+            return None
+        if math.isnan(v) or (math.isinf(v) and not (allow_inf and v > 0)):
+            self.fail(where, "must be a finite number or inf" if allow_inf else
+                      "must be a finite number", raw)
+            return None
+        if math.isinf(v):
+            return v
+        if q.sign == "positive" and not v > 0:
+            self.fail(where, "must be > 0", raw)
+            return None
+        if q.sign == "nonneg" and not v >= 0:
+            self.fail(where, "must be >= 0", raw)
+            return None
+        unit = f" {q.unit}" if q.unit else ""
+        plausible = f"(plausible range {q.range_text()}, CONTRACT.md section 3)"
+        if abs(v) > q.high:
+            self.fail(where, f"must be at most {q.high:g}{unit} in magnitude {plausible}", raw)
+            return None
+        if q.sign != "signed" and v != 0 and v < q.low:
+            self.fail(where, f"must be at least {q.low:g}{unit} {plausible}", raw)
+            return None
+        return v
+
+    def text(self, data: dict, key: str, path: str, default: str) -> str:
+        where = f"{path}.{key}" if path else key
+        if key not in data:
+            return default
+        v = data[key]
+        if not isinstance(v, str):
+            self.fail(where, "must be a string", v)
+            return default
+        if len(v) > LIMITS["name"][1]:
+            self.fail(where, f"must be at most {LIMITS['name'][1]} characters, got "
+                      f"{len(v)} characters")
+            return default
+        return v
+
+    def choice(self, data: dict, key: str, path: str, options: tuple[str, ...],
+               default: str | None) -> str | None:
+        where = f"{path}.{key}" if path else key
+        if key not in data:
+            if default is None:
+                self.fail(where, f"required; one of {', '.join(map(repr, options))}")
+            return default
+        v = data[key]
+        if not isinstance(v, str) or v not in options:
+            self.fail(where, f"must be one of {', '.join(map(repr, options))}", v)
+            return default
+        return v
+
+    def array(self, data: dict, key: str, path: str) -> list | None:
+        where = f"{path}.{key}" if path else key
+        v = data.get(key, [])
+        if not isinstance(v, list | tuple):
+            self.fail(where, "must be an array of tables ([[" + where + "]])", v)
+            return None
+        lo, hi = LIMITS[key]
+        if len(v) > hi:
+            self.fail(where, f"at most {hi} allowed (CONTRACT.md section 3), got {len(v)}")
+            return None
+        return list(v)
+
+    # -- the description --------------------------------------------------------------
+    def vehicle(self, data: Any) -> Vehicle:
+        top = self.table(data, "<vehicle>")
+        if top is None:
+            raise self.error()
+        self.keys(top, "", "", True, True, extra=("body", "axle", "added_mass"))
+        name = self.text(top, "name", "", "vehicle")
+        model = self.choice(top, "model", "", MODELS, "spatial")
+        spatial = model == "spatial"
+        unsprung = top.get("unsprung", True)
+        if not isinstance(unsprung, bool):
+            self.fail("unsprung", "must be true or false", unsprung)
+            unsprung = True
+        gravity = self.number(top, "", "", "gravity")
+
+        body = self.body(top.get("body", _MISSING), spatial)
+        axles_raw = self.array(top, "axle", "")
+        axles: list[Axle] = []
+        if axles_raw is not None:
+            if len(axles_raw) < 2:
+                self.fail("axle", f"at least 2 axles needed, got {len(axles_raw)}")
+            for j, raw in enumerate(axles_raw, start=1):
+                a = self.axle(raw, f"axle[{j}]", j, spatial, unsprung)
+                if a is not None:
+                    axles.append(a)
+            self.axle_set(axles, len(axles_raw))
+        added_raw = self.array(top, "added_mass", "")
+        added: list[AddedMass] = []
+        for i, raw in enumerate(added_raw or [], start=1):
+            am = self.added_mass(raw, f"added_mass[{i}]", i, spatial)
+            if am is not None:
+                added.append(am)
+        if self.problems:
+            raise self.error()
+        return Vehicle(name=name, model=model, unsprung=unsprung, body=body,
+                       axles=tuple(axles), added_masses=tuple(added), gravity=gravity)
+
+    def body(self, raw: Any, spatial: bool) -> Body | None:
+        if raw is _MISSING:
+            self.fail("body", "required ([body] with mass, roll_inertia, pitch_inertia)")
+            return None
+        d = self.table(raw, "body")
+        if d is None:
+            return None
+        self.keys(d, "body", "body", spatial, True)
+        mass = self.number(d, "body", "body", "mass")
+        roll = self.number(d, "body", "body", "roll_inertia", spatial=spatial)
+        pitch = self.number(d, "body", "body", "pitch_inertia")
+        if mass is None or pitch is None or (spatial and roll is None):
+            return None
+        return Body(mass, roll, pitch)
+
+    def axle(self, raw: Any, path: str, j: int, spatial: bool, unsprung: bool) -> Axle | None:
+        d = self.table(raw, path)
+        if d is None:
+            return None
+        self.keys(d, path, "axle", spatial, unsprung)
+        ok = True
+
+        def num(key: str, **kw):
+            nonlocal ok
+            before = len(self.problems)
+            v = self.number(d, path, "axle", key, spatial=spatial, unsprung=unsprung, **kw)
+            ok = ok and len(self.problems) == before
+            return v
+
+        x = num("x")
+        b = num("half_track")
+        spring = num("spring")
+        damper = num("damper")
+        lever = num("lever_ratio")
+        dlever = num("damper_lever_ratio", default=lever)
+        if unsprung:
+            tire = num("tire", required=True, why="when unsprung = true")
+            tdamp = num("tire_damping")
+            mu = num("unsprung_mass")
+        else:
+            tire = num("tire", allow_inf=True)
+            tdamp, mu = 0.0, None
+        number = j
+        if "number" in d:
+            v = d["number"]
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 10_000:
+                self.fail(f"{path}.number", "must be a whole number from 1 to 10000", v)
+                ok = False
+            else:
+                number = v
+        if not ok:
+            return None
+        return Axle(x, b, spring, damper, lever, dlever, tire, tdamp, mu, number)
+
+    def axle_set(self, axles: list[Axle], count: int) -> None:
+        if len(axles) != count or count < 2:
+            return
+        if len({a.x for a in axles}) < 2:
+            self.fail("axle", "the axles need at least 2 different x, or body pitch has no "
+                      f"stiffness; got x = {axles[0].x} for all")
+        seen: dict[int, int] = {}
+        for j, a in enumerate(axles, start=1):
+            if a.number in seen:
+                self.fail(f"axle[{j}].number", f"must be unique; axle[{seen[a.number]}] "
+                          "has it too", a.number)
+            seen.setdefault(a.number, j)
+
+    def added_mass(self, raw: Any, path: str, i: int, spatial: bool) -> AddedMass | None:
+        d = self.table(raw, path)
+        if d is None:
+            return None
+        kind = self.choice(d, "kind", path, KINDS, None)
+        name = self.text(d, "name", path, f"added mass {i}")
+        if kind is None:
+            return None
+        table = f"added_mass {kind}"
+        self.keys(d, path, table, spatial, True, note=f" for kind '{kind}'")
+        ok = True
+
+        def num(key: str, src: dict = d, where: str = path, tab: str = table):
+            nonlocal ok
+            before = len(self.problems)
+            v = self.number(src, where, tab, key, spatial=spatial)
+            ok = ok and len(self.problems) == before
+            return v
+
+        mass, x, y = num("mass"), num("x"), num("y")
+        if kind == "one_point":
+            spring, damper = num("spring"), num("damper")
+            if not ok:
+                return None
+            return AddedMass(name, kind, mass, x, y, spring=spring, damper=damper)
+        roll, pitch = num("roll_inertia"), num("pitch_inertia")
+        mounts_raw = self.array(d, "mount", path)
+        mounts: list[Mount] = []
+        ok = ok and mounts_raw is not None
+        for k, mraw in enumerate(mounts_raw or [], start=1):
+            mpath = f"{path}.mount[{k}]"
+            md = self.table(mraw, mpath)
+            if md is None:
+                ok = False
+                continue
+            self.keys(md, mpath, "mount", spatial, True)
+            vals = [num(key, md, mpath, "mount") for key in ("dx", "dy", "spring", "damper")]
+            if ok:
+                mounts.append(Mount(*vals))
+        if ok:
+            self.mount_layout(mounts, f"{path}.mount", spatial)
+        if not ok:
+            return None
+        return AddedMass(name, kind, mass, x, y, roll_inertia=roll, pitch_inertia=pitch,
+                         mounts=tuple(mounts))
+
+    def mount_layout(self, mounts: list[Mount], path: str, spatial: bool) -> None:
+        """Enough mounts, not on one line: every DOF of the mass has stiffness.  O(k)."""
+        if spatial:
+            if len(mounts) < 3:
+                self.fail(path, "a multi-point mass needs at least 3 mounts, not all on one "
+                          f"line, or its roll or pitch has no stiffness; got {len(mounts)}")
+                return
+            # the points span a plane iff the 2 x 2 scatter matrix about their mean is regular
+            n = len(mounts)
+            mx = sum(m.dx for m in mounts) / n
+            my = sum(m.dy for m in mounts) / n
+            sxx = sum((m.dx - mx) ** 2 for m in mounts)
+            syy = sum((m.dy - my) ** 2 for m in mounts)
+            sxy = sum((m.dx - mx) * (m.dy - my) for m in mounts)
+            if sxx * syy - sxy * sxy <= 1e-12 * (sxx + syy) ** 2:
+                self.fail(path, "the mounts (dx, dy) must not all lie on one line, or a DOF "
+                          "of the mass has no stiffness")
+        else:
+            if len({m.dx for m in mounts}) < 2:
+                self.fail(path, "a multi-point mass in the plane model needs mounts at 2 or "
+                          f"more distinct dx, or its pitch has no stiffness; got "
+                          f"{len(mounts)} mount(s) at {len({m.dx for m in mounts})} dx")
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**30:
+        return f"an integer of {len(str(abs(value)))} digits"
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+# -- TOML output ------------------------------------------------------------------------
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, str):
+        return json.dumps(v, ensure_ascii=False)
+    raise TypeError(f"cannot write {v!r} as TOML")
+
+
+def dump_toml(data: dict[str, Any]) -> str:
+    """TOML text of a description mapping (what :meth:`Vehicle.to_dict` returns)."""
+    lines: list[str] = []
+    scalars = {k: v for k, v in data.items() if not isinstance(v, dict | list)}
+    for k, v in scalars.items():
+        lines.append(f"{k} = {_toml_value(v)}")
+
+    def table(prefix: str, d: dict[str, Any], header: str) -> None:
+        lines.append("")
+        lines.append(header)
+        for k, v in d.items():
+            if not isinstance(v, dict | list):
+                lines.append(f"{k} = {_toml_value(v)}")
+        for k, v in d.items():
+            if isinstance(v, list):
+                for item in v:
+                    table(f"{prefix}.{k}", item, f"[[{prefix}.{k}]]")
+
+    for k, v in data.items():
+        if isinstance(v, dict):
+            table(k, v, f"[{k}]")
+        elif isinstance(v, list):
+            for item in v:
+                table(k, item, f"[[{k}]]")
+    return "\n".join(lines) + "\n"
