@@ -1,161 +1,99 @@
 """Lagrange's equation for linear mass-spring-damper systems, by reading coefficients.
 
 For a kinetic energy T, potential energy Pi and Rayleigh dissipation function
-R that are quadratic forms in the coordinates q, their rates q', and given
-input coordinates h, h' (e.g. road heights), Lagrange's equation
+R that are quadratic forms (Pi: plus a linear part) in the coordinates q,
+their rates q', and given input coordinates h, h' (e.g. road heights),
+Lagrange's equation
 
     d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0                  (paper, SPEC.md 5)
 
-gives the linear equations ``M q'' + B q' + C q = Kh h + Bh h'`` with
+gives the linear equations ``M q'' + B q' + C q = F + Kh h + Bh h'`` with
 
     T  = 1/2 q'^T M q'
-    Pi = 1/2 q^T C q  - q^T Kh h  + (terms in h only)
+    Pi = 1/2 q^T C q  - q^T Kh h  - q^T F  + (terms in h only)
     R  = 1/2 q'^T B q' - q'^T Bh h' + (terms in h' only)
 
 so the matrices are read straight off the coefficients of the expanded
 energies: the coefficient of ``x_i**2`` is half a diagonal entry, that of
-``x_i*x_j`` (i != j) a whole off-diagonal entry.  No derivative, ``subs``,
+``x_i*x_j`` (i != j) a whole off-diagonal entry, that of a linear ``q_i`` in
+Pi is ``-F_i`` (the rules: :mod:`lagrange._rules`).  No derivative, ``subs``,
 ``simplify`` or linear solve is needed.  The energies are expanded by the
 dict polynomials of :mod:`lagrange.polynomial`, and each entry is built once
 as a canonical sympy expression.  Measured on a 23-DOF vehicle (8 wheels, 12
 added-mass DOF, all parameters symbolic): about 14 ms, against 2.5 s for
 ``sympy.physics.mechanics.LagrangesMethod`` (dampers as forces) to form its
 equations and 4.7 s to the matrices (``benchmarks/symbolic.py``).
+
+:func:`linearize` reads the same coefficients off the second-order Taylor
+polynomials of the energies instead, and ``massless`` coordinates are
+eliminated afterwards by static condensation (:mod:`lagrange.condense`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+import math
+from collections.abc import Sequence
 from typing import Any
 
+from ._rules import QD, rule
+from .eom import LinearEOM, Recovery
 from .exceptions import (
-    CoordinateError,
-    EnergyFormError,
-    KineticEnergyError,
-    LagrangeError,
+    InvalidNumberError,
+    MasslessError,
     MassMatrixError,
     NotLinearError,
+    NotSmoothError,
 )
-from .polynomial import Expander, NonPolynomial, exact_product
 
-__all__ = ["LinearEOM", "derive"]
+__all__ = ["derive", "linearize"]
 
-# Kinds of state variable; a variable's id is kind * stride + index.
-_Q, _QD, _H, _HD = range(4)
-_KIND_NAMES = {_Q: "q", _QD: "q'", _H: "h", _HD: "h'"}
-
-#: Seed and number of random positive parameter draws for the test of M.
+#: Seed and number of random positive parameter draws for the symbolic tests
+#: of M (positive definite) and of the stiffness of massless coordinates (regular).
 _MASS_SEED = 20240611
 _MASS_DRAWS = 3
 
-
-@dataclass(frozen=True)
-class LinearEOM:
-    """Linear equations of motion ``M q'' + B q' + C q = Kh h + Bh h'``.
-
-    Attributes
-    ----------
-    M : sympy.ImmutableMatrix, shape (n, n)
-        Inertia matrix, symmetric positive definite (kg, kg m² in SI).
-    B : sympy.ImmutableMatrix, shape (n, n)
-        Damping matrix, symmetric.
-    C : sympy.ImmutableMatrix, shape (n, n)
-        Stiffness matrix, symmetric.
-    Kh : sympy.ImmutableMatrix, shape (n, len(h))
-        Coefficients of the inputs h on the right-hand side.
-    Bh : sympy.ImmutableMatrix, shape (n, len(h))
-        Coefficients of the input rates h' on the right-hand side.
-    q, qdot, h, hdot : tuple
-        The coordinates, inputs and their rates, as given to :func:`derive`
-        (plain symbols, or dynamicsymbols and their time derivatives).
-    t : sympy.Symbol or None
-        The time variable when dynamicsymbols were given, else None.
-    """
-
-    M: Any
-    B: Any
-    C: Any
-    Kh: Any
-    Bh: Any
-    q: tuple
-    qdot: tuple
-    h: tuple
-    hdot: tuple
-    t: Any = None
-
-    @property
-    def n_dof(self) -> int:
-        """Number of coordinates."""
-        return len(self.q)
-
-    def equations(self, *, t: Any = None) -> tuple:
-        """The equations of motion, one ``sympy.Eq`` per coordinate, in q's order.
-
-        Row i reads ``sum_j (M_ij q_j'' + B_ij q_j' + C_ij q_j) =
-        sum_k (Kh_ik h_k + Bh_ik h_k')``, written with functions of time.
-
-        Parameters
-        ----------
-        t : sympy.Symbol, optional
-            Time variable for coordinates given as plain symbols: coordinate
-            ``x`` becomes ``Function("x")(t)``.  Default ``Symbol("t")``.
-            Ignored when dynamicsymbols were given (their own t is used).
-
-        Returns
-        -------
-        tuple of sympy.Eq, length n_dof
-        """
-        import sympy
-
-        if self.t is not None:
-            tt = self.t
-            qf, hf = list(self.q), list(self.h)
-        else:
-            tt = sympy.Symbol("t") if t is None else t
-            qf = [sympy.Function(str(s))(tt) for s in self.q]
-            hf = [sympy.Function(str(s))(tt) for s in self.h]
-        qd = [f.diff(tt) for f in qf]
-        qdd = [f.diff(tt, 2) for f in qf]
-        hd = [f.diff(tt) for f in hf]
-        out = []
-        for i in range(self.n_dof):
-            lhs = sympy.Add(*(
-                [self.M[i, j] * qdd[j] for j in range(self.n_dof) if self.M[i, j] != 0]
-                + [self.B[i, j] * qd[j] for j in range(self.n_dof) if self.B[i, j] != 0]
-                + [self.C[i, j] * qf[j] for j in range(self.n_dof) if self.C[i, j] != 0]))
-            rhs = sympy.Add(*(
-                [self.Kh[i, k] * hf[k] for k in range(len(hf)) if self.Kh[i, k] != 0]
-                + [self.Bh[i, k] * hd[k] for k in range(len(hf)) if self.Bh[i, k] != 0]))
-            out.append(sympy.Eq(lhs, rhs, evaluate=False))
-        return tuple(out)
+_TARGETS = ("M", "B", "C", "Kh", "Bh", "F")
 
 
 def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None = None, *,
-           h: Sequence[Any] = (), hdot: Sequence[Any] | None = None) -> LinearEOM:
+           h: Sequence[Any] = (), hdot: Sequence[Any] | None = None,
+           massless: Sequence[Any] | None = None) -> LinearEOM:
     """Linear equations of motion from the energies, by Lagrange's equation.
 
     Applies ``d/dt(dT/dq') - dT/dq + dPi/dq + dR/dq' = 0`` (SPEC.md section 5,
     the paper's Lagrange equation) and returns the coefficients of
-    ``M q'' + B q' + C q = Kh h + Bh h'``.  The energies are expanded once and
-    the matrices read off the coefficients of their quadratic forms.
+    ``M q'' + B q' + C q = F + Kh h + Bh h'``.  The energies are expanded once and
+    the matrices read off the coefficients of their quadratic forms; a term of Pi
+    linear in q is a constant generalized force ``F = -dPi/dq`` (gravity:
+    ``Pi = m g z`` gives ``F_z = -m g``, N).
 
     Parameters
     ----------
-    T, Pi, R : sympy expression (or number)
-        Kinetic energy, potential energy and Rayleigh dissipation function.
-        Anything that is not a state variable is a constant parameter.
-        T must be a quadratic form in the rates q' (no q, no h, no q'·h');
-        Pi quadratic in (q, h), R quadratic in (q', h').  Terms that do not
-        enter the equations (in h and h' alone, constants) are ignored.
-    q : sequence of sympy.Symbol, or of dynamicsymbols (functions of t)
-        The generalized coordinates.
-    qdot : sequence of sympy.Symbol, optional
-        Their rates, as they appear in T and R.  Required for plain symbols;
-        for dynamicsymbols it defaults to ``[qi.diff(t) for qi in q]`` and,
-        if given, must equal that.
+    T, Pi, R : sympy expression (or number), or numeric-algebra expressions
+        Kinetic energy (J), potential energy (J) and Rayleigh dissipation
+        function (W).  Anything that is not a state variable is a constant
+        parameter.  T must be a quadratic form in the rates q' (no q, no h, no
+        q'·h', no term linear in q'); Pi a polynomial of degree 2 in (q, h);
+        R a quadratic form in (q', h').  Terms that do not enter the
+        equations (in h and h' alone, constants) are ignored.  Written with
+        :class:`lagrange.NumericAlgebra` variables, the matrices come out as
+        float ndarrays without sympy (:mod:`lagrange.numeric`).
+    q : sequence of sympy.Symbol, of dynamicsymbols (functions of t), or numeric variables
+        The generalized coordinates, massless ones included.
+    qdot : sequence, optional
+        Their rates, as they appear in T and R, one per coordinate (massless
+        ones included: their rates must not appear).  Required for plain
+        symbols; for dynamicsymbols it defaults to ``[qi.diff(t) for qi in q]``
+        and, if given, must equal that.
     h, hdot : sequence, optional
         Input coordinates (prescribed motions) and their rates, same rules.
+    massless : sequence, optional
+        Coordinates of q with no inertia and no damping (a wheel node between a
+        spring and a tire): eliminated by static condensation,
+        ``C_qq - C_qy C_yy^-1 C_yq`` and likewise for Kh and F
+        (:func:`lagrange.condense.condense`; symbolic entries in its canonical
+        form).  The result keeps the other coordinates, in q's order, and
+        gives the eliminated ones as ``recovery``.
 
     Returns
     -------
@@ -164,254 +102,293 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
     Raises
     ------
     CoordinateError
-        Bad q, qdot, h, hdot (type, repeats, lengths, not the rates of q).
+        Bad q, qdot, h, hdot, massless (type, repeats, lengths, not the rates of q).
     NotLinearError
         A term of degree 3 or more in the state (a cubic spring), a
-        non-polynomial function of it (``cos(q)``: linearise first), or a
-        term of degree 1 in Pi or R (a constant generalized force: write the
-        energies about the static equilibrium).
+        non-polynomial function of it (``cos(q)``: use :func:`linearize`), or
+        a term of R linear in q' (a constant velocity force).
     KineticEnergyError
-        T depends on q or h, or couples q' with h' (the equations would need h'').
+        T depends on q or h, couples q' with h' (the equations would need h''),
+        or has a term linear in q'.
     EnergyFormError
         A term of Pi with a velocity, or of R with a coordinate, that would
         enter the equations.  Such a term can give linear equations, but a
         potential that depends on velocities (or a dissipation function on
         positions) is almost always a slip, e.g. ``x1`` written for ``x1'``.
     MassMatrixError
-        M is singular or not positive definite.  With numbers this is decided
-        (Cholesky factorisation in double precision).  With symbols, every
-        parameter is drawn 3 times uniformly from [0.5, 2] (fixed seed) and
-        M must be positive definite (all leading principal minors > 0) at
-        each draw: a failure is proof, a pass is evidence, not proof.
+        M (of the kept coordinates) is singular or not positive definite.
+        With numbers this is decided (Cholesky factorisation in double
+        precision).  With symbols, every parameter is drawn 3 times uniformly
+        from [0.5, 2] (fixed seed) and M must be positive definite (all
+        leading principal minors > 0) at each draw: a failure is proof, a pass
+        is evidence, not proof.
+    MasslessError
+        A massless coordinate with a term of T or R in its rate, or whose
+        stiffness block C_yy is singular: with numbers decided (exactly for
+        exact numbers, by the numerical rank for floats); with symbols, the
+        determinant is identically zero, or C_yy is singular at one of 3 random
+        positive draws as for M.
+    InvalidNumberError
+        nan, an infinity (``oo``, ``-oo``, ``zoo``), a complex number or a
+        Float beyond double range anywhere in an energy, or float
+        coefficients whose product or sum overflows.
+
+    Examples
+    --------
+    A mass on a spring under gravity:
+
+    >>> import sympy as sp
+    >>> x, v, m, k, g = sp.symbols("x v m k g")
+    >>> eom = derive(m*v**2/2, k*x**2/2 + m*g*x, 0, [x], [v])
+    >>> eom.M, eom.C, eom.F
+    (Matrix([[m]]), Matrix([[k]]), Matrix([[-g*m]]))
+
+    See Also
+    --------
+    linearize : the same from non-polynomial (exact) kinematics.
     """
+    return _symbolic(T, Pi, R, q, qdot, h, hdot, massless=massless, order=None, about=None)
+
+
+def linearize(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None = None, *,
+              h: Sequence[Any] = (), hdot: Sequence[Any] | None = None,
+              about: Any = None, massless: Sequence[Any] | None = None) -> LinearEOM:
+    """Linear equations of motion of smooth energies, about a point.
+
+    Each energy is replaced by its second-order Taylor polynomial in the
+    deviations ``dq = q - about``, q', h, h' about ``q = about``, q' = 0,
+    h = 0, h' = 0, and the equations are read off as by :func:`derive`:
+
+        E(about + dq, q', h, h') = E0 + grad E . x + 1/2 x^T (Hess E) x + O(|x|^3)
+
+    with x = (dq, q', h, h').  So ``M`` is T's Hessian in q' at the point,
+    ``C`` and ``-Kh`` Pi's Hessian blocks, ``F = -dPi/dq`` its gradient
+    (the force that the point is not in equilibrium under: zero at a static
+    equilibrium), ``B`` and ``-Bh`` R's.  Energies may use any twice
+    differentiable sympy function of the state (``sin``, ``cos``, ``sqrt``,
+    ``atan2``, powers), so exact kinematics can be written as they are.  For
+    energies that are already polynomials of degree 2, ``linearize(...,
+    about=None)`` equals :func:`derive`.
+
+    Only the terms of each energy are differentiated, each in the state
+    variables it holds (products drop what is beyond second order as they
+    are formed; a function's derivatives are taken by sympy in its own
+    arguments once and evaluated at the point), never a Hessian of the
+    whole energy.
+
+    Parameters
+    ----------
+    T, Pi, R, q, qdot, h, hdot, massless
+        As for :func:`derive`; the coordinates of the result are the
+        deviations from `about`.
+    about : sequence or dict, optional
+        The point: one value per coordinate of q (massless ones included), or
+        ``{coordinate: value}`` with 0 for the others; numbers or sympy
+        expressions of the parameters (m, rad).  Default: q = 0.  For
+        numeric-algebra energies the point is where the variables were made
+        (``NumericAlgebra.variables(names, at=...)``) and `about` must be
+        None or equal to it.
+
+    Returns
+    -------
+    LinearEOM
+
+    Raises
+    ------
+    NotSmoothError
+        An energy holds a function that is not twice differentiable at the
+        point (``sqrt(x)`` or ``abs(x)`` at x = 0, ``1/x`` at 0), is not real
+        there (``sqrt(x - 1)`` at x = 0), or cannot be differentiated
+        (an undefined function); the message names it.
+    LagrangeError
+        As for :func:`derive`, except that terms of degree 3 or more and
+        non-polynomial functions are expanded instead of refused.
+
+    Examples
+    --------
+    A pendulum, T = m l² θ'²/2, Pi = -m g l cos θ:
+
+    >>> import sympy as sp
+    >>> th, om, m, g, l = sp.symbols("theta omega m g l")
+    >>> eom = linearize(m*l**2*om**2/2, -m*g*l*sp.cos(th), 0, [th], [om])
+    >>> eom.M, eom.C, eom.F
+    (Matrix([[l**2*m]]), Matrix([[g*l*m]]), Matrix([[0]]))
+    """
+    return _symbolic(T, Pi, R, q, qdot, h, hdot, massless=massless, order=2, about=about)
+
+
+# -- the sympy path ------------------------------------------------------------
+
+def _symbolic(T: Any, Pi: Any, R: Any, q: Any, qdot: Any, h: Any, hdot: Any, *,
+              massless: Any, order: int | None, about: Any) -> LinearEOM:
     import sympy
 
-    v = _Variables(q, qdot, h, hdot)
+    from ._variables import Variables
+    from .condense import condense_symbolic
+
+    v = Variables(q, qdot, h, hdot)
     energies = {name: v.prepare(name, expr) for name, expr in (("T", T), ("Pi", Pi), ("R", R))}
     v.check_names(energies.values())
-
+    ys = v.massless(massless)
     n, nh = len(v.q), len(v.h)
-    acc: dict[str, dict[tuple[int, int], list]] = {k: {} for k in ("M", "B", "C", "Kh", "Bh")}
-    terms = _Terms({s: i for i, s in v.internal.items()})
+    terms = _Terms({s: i for i, s in v.internal.items()}, v, order=order,
+                   about=v.about(about) if order is not None else None)
+    main = _acc()
+    groups = _Groups(ys)
     for name, expr in energies.items():
-        for coeff, mono in terms.of(name, expr, v):
-            _place(name, coeff, mono, acc, v, terms)
+        if ys and name == "Pi":
+            # each term of Pi is read alone, to know which eliminated node it belongs to
+            for arg in sympy.Add.make_args(expr):
+                poly = terms.poly(name, arg)
+                acc = groups.acc_of(poly)
+                for coeff, mono in terms.items(name, poly):
+                    _place(name, coeff, mono, main if acc is None else acc, v, terms, ys)
+            continue
+        for coeff, mono in terms.items(name, terms.poly(name, expr)):
+            _place(name, coeff, mono, main, v, terms, ys)
 
-    def build(key: str, rows: int, cols: int):
-        entries = acc[key]
-        data = [[terms.add(entries[(i, j)]) if (i, j) in entries else sympy.S.Zero
-                 for j in range(cols)] for i in range(rows)]
-        return sympy.ImmutableMatrix(rows, cols, [e for row in data for e in row])
+    kept = tuple(i for i in range(n) if i not in ys)
+    shapes = {"M": (n, n), "B": (n, n), "C": (n, n), "Kh": (n, nh), "Bh": (n, nh), "F": (n, 1)}
+    full = {key: terms.matrix(main[key], *shapes[key]) for key in _TARGETS}
+    recovery = None
+    if ys:
+        parts = [(sorted(members), {key: terms.matrix(acc[key], *shapes[key])
+                                    for key in ("C", "Kh", "F")})
+                 for members, acc in groups.parts()]
+        reduced, recovery = condense_symbolic(full, parts, kept, ys, v, draws=_draws)
+        full.update(reduced)
+        M = full["M"].extract(list(kept), list(kept))
+        B = full["B"].extract(list(kept), list(kept))
+        Bh = full["Bh"].extract(list(kept), list(range(nh)))
+    else:
+        M, B, Bh = full["M"], full["B"], full["Bh"]
+    kq = tuple(v.q[i] for i in kept)
+    evaluator = terms.evaluator(main["M"], n)
+    if evaluator is not None and ys:
+        params, at = evaluator
+        evaluator = (params, lambda draw: at(draw)[list(kept)][:, list(kept)])
+    _check_mass(M, kq, evaluator)
+    if recovery is not None:
+        recovery = Recovery(tuple(v.q[i] for i in ys), kq, v.h, *recovery)
+    return LinearEOM(M, B, full["C"], full["Kh"], Bh, full["F"], kq,
+                     tuple(v.qdot[i] for i in kept), v.h, v.hdot, v.t, recovery)
 
-    M, B, C = build("M", n, n), build("B", n, n), build("C", n, n)
-    Kh, Bh = build("Kh", n, nh), build("Bh", n, nh)
-    _check_mass(M, v.q, terms.evaluator(acc["M"], n))
-    return LinearEOM(M, B, C, Kh, Bh, v.q, v.qdot, v.h, v.hdot, v.t)
+
+def _acc() -> dict:
+    return {key: {} for key in _TARGETS}
+
+
+class _Groups:
+    """The eliminated coordinates, grouped by the terms of Pi that join them.
+
+    Two massless coordinates are in one group when a term of Pi (as written,
+    before expansion) holds both, directly or through a chain of terms; a
+    term holding one goes, whole, to its group (the elements attached to that
+    node), so its condensed stiffness comes out as one fraction.
+    """
+
+    def __init__(self, ys: tuple):
+        self.ys = frozenset(ys)
+        self.parent = {y: y for y in ys}
+        self.accs: dict = {}
+        self.pending: list = []
+
+    def _find(self, y: int) -> int:
+        while self.parent[y] != y:
+            self.parent[y] = self.parent[self.parent[y]]
+            y = self.parent[y]
+        return y
+
+    def acc_of(self, poly: dict) -> dict | None:
+        """The accumulator for a term of Pi (None: it holds no massless coordinate)."""
+        touched = {k for mono, _ in poly for k in mono if k in self.ys}
+        if not touched:
+            return None
+        first, *rest = touched
+        for y in rest:
+            a, b = self._find(first), self._find(y)
+            if a != b:
+                self.parent[b] = a
+        acc = _acc()
+        self.pending.append((first, acc))
+        return acc
+
+    def parts(self) -> list:
+        """``[(members, acc)]``, one per group; a massless coordinate in no term is alone."""
+        groups: dict = {}
+        for y in self.parent:
+            groups.setdefault(self._find(y), (set(), _acc()))[0].add(y)
+        for first, acc in self.pending:
+            into = groups[self._find(first)][1]
+            for key, entries in acc.items():
+                for ij, cs in entries.items():
+                    into[key].setdefault(ij, []).extend(cs)
+        return [groups[root] for root in sorted(groups)]
 
 
 # -- placing a coefficient --------------------------------------------------
 
-def _place(name: str, coeff: Any, mono: tuple[int, ...], acc: dict, v: _Variables,
-           terms: _Terms) -> None:
-    """Put one term ``coeff * prod(mono)`` of energy `name` where it belongs.
+def _place(name: str, coeff: Any, mono: tuple[int, ...], acc: dict, v: Any, terms: _Terms,
+           massless: tuple) -> None:
+    """Put one term ``coeff * prod(mono)`` of energy `name` where :func:`rule` says.
 
     `coeff` is a ``(param ids, number)`` pair of :class:`_Terms`;
     ``terms.sympy_of(coeff)`` shows it in messages.
     """
     stride = v.stride
-    kinds = [k // stride for k in mono]
-    if name == "T":
-        if _Q in kinds:
-            raise KineticEnergyError(f"T: must not depend on the coordinates q, got term "
-                                     f"{v.show(terms.sympy_of(coeff), mono)}")
-        if _QD not in kinds:
-            return                      # terms in h, h' alone do not enter the equations
-        if _H in kinds:
-            raise KineticEnergyError(f"T: must not depend on the inputs h, got term "
-                                     f"{v.show(terms.sympy_of(coeff), mono)}")
-        if len(mono) == 1:
-            return                      # c*q': d/dt(c) = 0
-        if len(mono) > 2:
-            raise NotLinearError(f"T: must be quadratic in the rates q', got term "
-                                 f"{v.show(terms.sympy_of(coeff), mono)}")
-        if kinds[1] == _HD:
-            raise KineticEnergyError(f"T: must not couple q' with h' (the equations would "
-                                     f"need h''), got term {v.show(terms.sympy_of(coeff), mono)}")
-        _square(acc["M"], coeff, mono[0] % stride, mono[1] % stride)
+    r = rule(name, tuple(k // stride for k in mono))
+    if r.action == "ignore":
         return
-    own, rate = (_Q, _H) if name == "Pi" else (_QD, _HD)
-    other = (_QD, _HD) if name == "Pi" else (_Q, _H)
-    if own not in kinds:
-        return                          # terms in inputs alone do not enter the equations
-    if other[0] in kinds or other[1] in kinds:
-        what = "velocities q', h'" if name == "Pi" else "coordinates q, h"
-        raise EnergyFormError(f"{name}: must not depend on the {what} in a term with "
-                              f"{_KIND_NAMES[own]}, got term {v.show(terms.sympy_of(coeff), mono)}")
-    if len(mono) == 1:
-        raise NotLinearError(f"{name}: a term linear in {_KIND_NAMES[own]} is a constant "
-                             f"generalized force (write the energies about the static "
-                             f"equilibrium), got term {v.show(terms.sympy_of(coeff), mono)}")
-    if len(mono) > 2:
-        raise NotLinearError(f"{name}: must be quadratic in {_KIND_NAMES[own]}, "
-                             f"{_KIND_NAMES[rate]}, got term {v.show(terms.sympy_of(coeff), mono)}")
-    i, j = mono[0] % stride, mono[1] % stride
-    if kinds[1] == own:
-        _square(acc["C" if name == "Pi" else "B"], coeff, i, j)
-    else:                               # q_i h_j: moves to the right-hand side
-        acc["Kh" if name == "Pi" else "Bh"].setdefault((i, j), []).append(_times(-1, coeff))
+    if r.action == "error":
+        raise r.error(r.message + v.show(terms.sympy_of(coeff), mono))
+    i = mono[0] % stride
+    if massless and r.target in ("M", "B", "Bh"):
+        hit = [k for k in mono if k // stride == QD and k % stride in massless]
+        if hit:
+            y = v.q[hit[0] % stride]
+            what = "inertia (a term of T" if name == "T" else "damping (a term of R"
+            raise MasslessError(f"massless: coordinate {y} has {what} in its rate), got term "
+                                f"{v.show(terms.sympy_of(coeff), mono)}")
+    if r.action == "force":
+        _append(acc["F"], (i, 0), _times(-1, coeff), name, mono, v, terms)
+        return
+    j = mono[1] % stride
+    if r.action == "rhs":
+        _append(acc[r.target], (i, j), _times(-1, coeff), name, mono, v, terms)
+    elif i == j:                        # 1/2 x^T A x: x_i**2 holds A_ii/2
+        _append(acc[r.target], (i, i), _times(2, coeff), name, mono, v, terms)
+    else:                               # ... and x_i x_j (i < j) holds A_ij
+        _append(acc[r.target], (i, j), coeff, name, mono, v, terms)
+        _append(acc[r.target], (j, i), coeff, name, mono, v, terms)
 
 
-def _square(entries: dict, coeff: Any, i: int, j: int) -> None:
-    """Quadratic form 1/2 x^T A x: x_i**2 holds A_ii/2, x_i x_j (i < j) holds A_ij."""
-    if i == j:
-        entries.setdefault((i, i), []).append(_times(2, coeff))
-    else:
-        entries.setdefault((i, j), []).append(coeff)
-        entries.setdefault((j, i), []).append(coeff)
+def _append(entries: dict, ij: tuple, coeff: tuple, name: str, mono: tuple, v: Any,
+            terms: _Terms) -> None:
+    number = coeff[1]
+    if type(number) is float and not math.isfinite(number):
+        raise InvalidNumberError(f"{name}: a float coefficient overflows double precision "
+                                 f"(or is not finite), got term "
+                                 f"{v.show(terms.sympy_of((coeff[0], 1)), mono)} times {number}")
+    entries.setdefault(ij, []).append(coeff)
 
 
 def _times(k: int, coeff: tuple) -> tuple:
     """A coefficient ``(param ids, number)`` scaled by the number k."""
+    from .polynomial import exact_product
+
     return (coeff[0], exact_product(k, coeff[1]))
 
 
-# -- the variables ----------------------------------------------------------
+# -- the tests of M and of C_yy ---------------------------------------------------
 
-class _Variables:
-    """Validated q, q', h, h' and the plain symbols used for them inside."""
+def _draws(params: Sequence[Any]):
+    """The random positive parameter values of the symbolic tests: 3 draws from [0.5, 2]."""
+    import numpy as np
 
-    def __init__(self, q: Any, qdot: Any, h: Any, hdot: Any):
-        import sympy
-        from sympy.core.function import AppliedUndef
+    rng = np.random.default_rng(_MASS_SEED)
+    for _ in range(_MASS_DRAWS if params else 1):
+        yield {s: rng.uniform(0.5, 2.0) for s in params}
 
-        q = _as_tuple("q", q)
-        h = _as_tuple("h", h)
-        if not q:
-            raise CoordinateError("q: at least one coordinate needed, got none")
-        every = q + h
-        dynamic = [isinstance(x, AppliedUndef) for x in every]
-        if any(dynamic) and not all(dynamic):
-            raise CoordinateError("q, h: give all as plain symbols or all as dynamicsymbols, "
-                                  f"got {list(every)}")
-        self.dynamic = all(dynamic)
-        self.t = None
-        if self.dynamic:
-            times = set()
-            for x in every:
-                if len(x.args) != 1 or not isinstance(x.args[0], sympy.Symbol):
-                    raise CoordinateError(f"q, h: a dynamicsymbol must be a function of one "
-                                          f"time symbol, got {x}")
-                times.add(x.args[0])
-            if len(times) > 1:
-                raise CoordinateError(f"q, h: all functions of one time symbol, got "
-                                      f"{sorted(map(str, times))}")
-            self.t = times.pop()
-            qdot = self._rates("qdot", q, qdot)
-            hdot = self._rates("hdot", h, hdot)
-        else:
-            for name, xs in (("q", q), ("h", h)):
-                for x in xs:
-                    if not isinstance(x, sympy.Symbol):
-                        raise CoordinateError(f"{name}: must be sympy Symbols or "
-                                              f"dynamicsymbols, got {x!r}")
-            qdot = self._plain_rates("qdot", "q", q, qdot)
-            hdot = self._plain_rates("hdot", "h", h, hdot)
-        self.q, self.qdot, self.h, self.hdot = q, qdot, h, hdot
-        allv = q + qdot + h + hdot
-        if len(set(allv)) != len(allv):
-            seen: set = set()
-            dup = next(x for x in allv if x in seen or seen.add(x))
-            raise CoordinateError(f"q, qdot, h, hdot: each variable once, got {dup} twice")
-
-        self.stride = max(len(q), len(h), 1)
-        groups = ((_Q, q), (_QD, qdot), (_H, h), (_HD, hdot))
-        self.user = {kind * self.stride + k: x for kind, xs in groups for k, x in enumerate(xs)}
-        if self.dynamic:
-            self.internal = {i: sympy.Symbol(f"_lagrange_{_KIND_NAMES[i // self.stride]}{i}")
-                             for i in self.user}
-            self.replace = {self.user[i]: s for i, s in self.internal.items()}
-        else:
-            self.internal = dict(self.user)
-            self.replace = {}
-
-    def _rates(self, name: str, xs: tuple, rates: Any) -> tuple:
-        expected = tuple(x.diff(self.t) for x in xs)
-        if rates is None:
-            return expected
-        rates = _as_tuple(name, rates)
-        if rates != expected:
-            raise CoordinateError(f"{name}: must be the time derivatives of the coordinates, "
-                                  f"{list(expected)}, got {list(rates)}")
-        return rates
-
-    @staticmethod
-    def _plain_rates(name: str, of: str, xs: tuple, rates: Any) -> tuple:
-        import sympy
-
-        if rates is None:
-            if xs:
-                raise CoordinateError(f"{name}: required when {of} are plain symbols "
-                                      f"(one rate symbol per coordinate)")
-            return ()
-        rates = _as_tuple(name, rates)
-        if len(rates) != len(xs):
-            raise CoordinateError(f"{name}: one rate per {of}, expected {len(xs)}, "
-                                  f"got {len(rates)}")
-        for x in rates:
-            if not isinstance(x, sympy.Symbol):
-                raise CoordinateError(f"{name}: must be sympy Symbols, got {x!r}")
-        return rates
-
-    def prepare(self, name: str, expr: Any):
-        """The energy as a sympy expression in the internal symbols."""
-        import sympy
-        from sympy.core.function import AppliedUndef
-
-        if isinstance(expr, bool) or not isinstance(expr, sympy.Basic | int | float):
-            raise LagrangeError(f"{name}: must be a sympy expression or a number, "
-                                f"got {type(expr).__name__}")
-        expr = sympy.S(expr) if not isinstance(expr, sympy.Basic) else expr
-        if self.dynamic:
-            expr = expr.xreplace(self.replace)
-            left = expr.atoms(sympy.Derivative) | expr.atoms(AppliedUndef)
-            if left:
-                raise LagrangeError(f"{name}: depends on {sorted(map(str, left))[0]}, which "
-                                    f"is neither a coordinate, an input nor a rate of one")
-            if self.t in expr.free_symbols:
-                raise LagrangeError(f"{name}: must not depend explicitly on time "
-                                    f"{self.t} (parameters are constants)")
-        odd = sorted(str(s) for s in expr.free_symbols if not s.is_commutative)
-        if odd:
-            raise LagrangeError(f"{name}: parameters and variables must be commutative "
-                                f"symbols, got the non-commutative {odd[0]}")
-        return expr
-
-    def check_names(self, exprs: Iterable[Any]) -> None:
-        """Internal names must not clash with a parameter of the user's."""
-        if not self.dynamic:
-            return
-        names = {str(s) for s in self.internal.values()}
-        for e in exprs:
-            for s in e.free_symbols:
-                if str(s) in names and s not in self.replace.values():
-                    raise CoordinateError(f"parameters: the name {s} is reserved inside "
-                                          f"lagrange, rename that parameter")
-
-    def show(self, coeff: Any, mono: tuple[int, ...]) -> str:
-        """A term in the user's own variables, for messages (`coeff` already sympy)."""
-        out = coeff
-        for k in mono:
-            out = out * self.user[k]
-        return str(out)
-
-
-def _as_tuple(name: str, xs: Any) -> tuple:
-    if isinstance(xs, str) or not isinstance(xs, Iterable):
-        raise CoordinateError(f"{name}: must be a sequence of symbols, got {xs!r}")
-    return tuple(xs)
-
-
-# -- the test of M ----------------------------------------------------------
 
 def _check_mass(M: Any, q: tuple, numeric: Any = None) -> None:
     """Refuse an M that is singular or not positive definite (see :func:`derive`).
@@ -434,9 +411,7 @@ def _check_mass(M: Any, q: tuple, numeric: Any = None) -> None:
     else:
         params, evaluate = sorted(M.free_symbols, key=str), None
         nonzero = [(i, j, M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
-    rng = np.random.default_rng(_MASS_SEED)
-    for _ in range(_MASS_DRAWS if params else 1):
-        draw = {s: rng.uniform(0.5, 2.0) for s in params}
+    for draw in _draws(params):
         if evaluate is not None:
             A = evaluate(draw)
         else:
@@ -448,14 +423,22 @@ def _check_mass(M: Any, q: tuple, numeric: Any = None) -> None:
                 except TypeError:
                     raise MassMatrixError(f"M[{i}, {j}]: must be a real number for positive "
                                           f"parameters, got {e}") from None
-        try:
-            np.linalg.cholesky(A)
-        except np.linalg.LinAlgError:
-            k = next((k for k in range(1, n + 1) if np.linalg.det(A[:k, :k]) <= 0), n)
-            at = f" at {({str(s): float(draw[s]) for s in params})}" if params else ""
-            raise MassMatrixError(
-                f"M: must be positive definite, got leading principal minor {k} = "
-                f"{np.linalg.det(A[:k, :k]):.6g}{at}") from None
+        at = f" at {({str(s): float(draw[s]) for s in params})}" if params else ""
+        check_positive_definite(A, at)
+
+
+def check_positive_definite(A: Any, at: str = "") -> None:
+    """Cholesky of a float M, or MassMatrixError naming the first leading minor <= 0."""
+    import numpy as np
+
+    try:
+        np.linalg.cholesky(A)
+    except np.linalg.LinAlgError:
+        n = A.shape[0]
+        k = next((k for k in range(1, n + 1) if np.linalg.det(A[:k, :k]) <= 0), n)
+        raise MassMatrixError(
+            f"M: must be positive definite, got leading principal minor {k} = "
+            f"{np.linalg.det(A[:k, :k]):.6g}{at}") from None
 
 
 # -- the terms of the energies -----------------------------------------------
@@ -467,29 +450,64 @@ class _Terms:
     of them into one canonical sympy expression.
     """
 
-    def __init__(self, index: dict):
-        self.expander = Expander(index)
+    def __init__(self, index: dict, v: Any, *, order: int | None = None,
+                 about: dict | None = None):
+        from .polynomial import BadNumber, Expander
 
-    def of(self, name: str, expr: Any, v: _Variables):
-        """``(coeff, mono)`` for each term of energy `name` with a state variable in it."""
+        self.v = v
         try:
-            poly = self.expander.poly(expr)
+            self.expander = Expander(index, order=order, about=about)
+        except BadNumber as exc:
+            raise InvalidNumberError(f"about: {exc.reason}, got {exc.factor}") from None
+
+    def poly(self, name: str, expr: Any) -> dict:
+        """The expanded energy `name`, with the errors of the expander named."""
+        from .polynomial import BadNumber, NonPolynomial, NotSmooth
+
+        v = self.v
+        try:
+            return self.expander.poly(expr)
         except NonPolynomial as exc:
-            raise _not_polynomial(name, exc.factor, v) from None
+            raise NotLinearError(f"{name}: must be a polynomial (quadratic form) in the state "
+                                 f"variables, got factor {v.shown(exc.factor)} (for smooth "
+                                 f"energies use lagrange.linearize)") from None
+        except NotSmooth as exc:
+            raise NotSmoothError(f"{name}: {v.shown(exc.factor)} {exc.reason}, in term "
+                                 f"{v.shown(_term_with(expr, exc.factor))}") from None
+        except BadNumber as exc:
+            raise InvalidNumberError(f"{name}: {exc.reason}, got {v.shown(exc.factor)} in term "
+                                     f"{v.shown(_term_with(expr, exc.factor))}") from None
         except OverflowError:
-            raise LagrangeError(f"{name}: a product of an integer or rational with a float "
-                                f"overflows double precision; write the large number as a "
-                                f"sympy Float") from None
+            raise InvalidNumberError(f"{name}: a product of an integer or rational with a "
+                                     f"float overflows double precision; write the large "
+                                     f"number as a sympy Float") from None
+
+    @staticmethod
+    def items(name: str, poly: dict):
+        """``(coeff, mono)`` for each term of `poly` with a state variable in it."""
         for (mono, params), n in poly.items():
             if mono and n != 0:
                 yield (params, n), mono
 
-    def add(self, xs: list) -> Any:
+    def add(self, xs: list, where: str = "") -> Any:
         """The sum of coefficients `xs` as one sympy expression."""
         terms: dict = {}
         for key, n in xs:
             terms[key] = terms.get(key, 0) + n
+        for n in terms.values():
+            if type(n) is float and not math.isfinite(n):
+                raise InvalidNumberError(f"{where}: the sum of the energies' float "
+                                         f"coefficients overflows double precision, got {n}")
         return self.expander.coefficient(terms)
+
+    def matrix(self, entries: dict, rows: int, cols: int) -> Any:
+        """An ImmutableMatrix from ``{(i, j): [coeff, ...]}``."""
+        import sympy
+
+        zero = sympy.S.Zero
+        data = [self.add(entries[(i, j)], f"entry ({i}, {j})") if (i, j) in entries else zero
+                for i in range(rows) for j in range(cols)]
+        return sympy.ImmutableMatrix(rows, cols, data)
 
     def sympy_of(self, coeff: tuple) -> Any:
         """One coefficient as a sympy expression."""
@@ -523,9 +541,12 @@ class _Terms:
         return sorted(symbols, key=str), at
 
 
-def _not_polynomial(name: str, factor: Any, v: _Variables) -> NotLinearError:
+def _term_with(expr: Any, factor: Any) -> Any:
+    """The first term of `expr` (as an Add) that holds `factor`, for messages."""
     import sympy
 
-    shown = sympy.sympify(factor).xreplace({s: v.user[i] for i, s in v.internal.items()})
-    return NotLinearError(f"{name}: must be a polynomial (quadratic form) in the state "
-                          f"variables, got factor {shown} (linearise first)")
+    for arg in sympy.Add.make_args(expr):
+        if arg.has(factor):
+            return arg
+    return expr
+

@@ -1,4 +1,4 @@
-"""The errors :func:`lagrange.derive` raises.
+"""The errors :func:`lagrange.derive` and :func:`lagrange.linearize` raise.
 
 Every error subclasses :class:`ValueError` (through :class:`LagrangeError`),
 so callers can catch either.  A message says where, what was expected and
@@ -14,11 +14,14 @@ __all__ = [
     "KineticEnergyError",
     "EnergyFormError",
     "MassMatrixError",
+    "MasslessError",
+    "NotSmoothError",
+    "InvalidNumberError",
 ]
 
 
 class LagrangeError(ValueError):
-    """Base class: the system cannot be written as ``M q'' + B q' + C q = Kh h + Bh h'``."""
+    """Base class: the system cannot be written as ``M q'' + B q' + C q = F + Kh h + Bh h'``."""
 
 
 class CoordinateError(LagrangeError):
@@ -28,14 +31,15 @@ class CoordinateError(LagrangeError):
 class NotLinearError(LagrangeError):
     """An energy term gives an equation that is not linear in q'', q', q, h, h'.
 
-    Raised for terms of degree 3 or more (a cubic spring), for non-polynomial
-    terms (``cos(q)``: linearise first) and for terms of degree 1 (a constant
-    generalized force: write the energies about the static equilibrium).
+    Raised by :func:`lagrange.derive` for terms of degree 3 or more (a cubic
+    spring) and for non-polynomial terms (``cos(q)``: use
+    :func:`lagrange.linearize`), and by both for a term of R linear in the
+    rates (a constant velocity force, which a dissipation function cannot give).
     """
 
 
 class KineticEnergyError(LagrangeError):
-    """T depends on a coordinate, or couples q' with h' (which would need h'')."""
+    """T depends on a coordinate, couples q' with h' (which would need h''), or is linear in q'."""
 
 
 class EnergyFormError(LagrangeError):
@@ -44,3 +48,15 @@ class EnergyFormError(LagrangeError):
 
 class MassMatrixError(LagrangeError):
     """M is not symmetric positive definite (for positive parameter values)."""
+
+
+class MasslessError(LagrangeError):
+    """A coordinate declared massless has inertia, damping, or a singular stiffness block."""
+
+
+class NotSmoothError(LagrangeError):
+    """linearize: an energy is not twice differentiable, or not real, at the point."""
+
+
+class InvalidNumberError(LagrangeError):
+    """An energy holds nan, an infinity, a complex number, or a float that overflows."""

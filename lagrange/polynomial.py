@@ -10,6 +10,21 @@ tuples of generator ids (repeated for powers); numbers are Python ``int``,
 ``Fraction`` or ``float`` while expanding, and sympy numbers again in the
 coefficients handed back.
 
+With ``order=2`` (:func:`lagrange.linearize`) the expander computes the
+second-order Taylor polynomial instead: each state variable is shifted to
+its expansion point (``x -> x0 + x``), products drop the terms of degree 3
+or more in the state, and a function of the state (``sin``, ``sqrt``, any
+differentiable sympy function of one or more arguments) is replaced by
+
+    f(u0 + du) = f(u0) + sum_k f_k du_k + 1/2 sum_kl f_kl du_k du_l + O(3)
+
+with the derivatives of f evaluated at the point ``u0`` by sympy.
+
+Parameter factors and numbers are checked once each, as they are first
+met: nan, an infinity, a complex number or a Float beyond double range
+raise :class:`BadNumber` (a float product that overflows is caught by the
+caller, which sees the coefficients).
+
 The coefficients are rebuilt as sympy expressions in sympy's own canonical
 form (equal to ``sympy.expand`` of the same coefficient for exact numbers;
 with floats the sums may be rounded in another order, a last-bit difference).  For products of
@@ -21,12 +36,12 @@ against sympy's constructors.
 
 from __future__ import annotations
 
+import math
 from fractions import Fraction
 from typing import Any
 
-from sympy import Basic
-
-__all__ = ["BuildCache", "Expander", "NonPolynomial", "build", "exact_product"]
+__all__ = ["BadNumber", "BuildCache", "Expander", "NonPolynomial", "NotSmooth", "build",
+           "exact_product"]
 
 
 class NonPolynomial(Exception):
@@ -35,6 +50,25 @@ class NonPolynomial(Exception):
     def __init__(self, factor: Any):
         super().__init__(str(factor))
         self.factor = factor
+
+
+class BadNumber(Exception):
+    """Internal: nan, an infinity, a complex number or an out-of-range Float in an energy."""
+
+    def __init__(self, factor: Any, reason: str):
+        super().__init__(f"{reason}: {factor}")
+        self.factor = factor
+        self.reason = reason
+
+
+class NotSmooth(Exception):
+    """Internal (``order=2``): a function that is not twice differentiable, or not real,
+    at the expansion point."""
+
+    def __init__(self, factor: Any, reason: str):
+        super().__init__(f"{factor}: {reason}")
+        self.factor = factor
+        self.reason = reason
 
 
 def _merge(a: tuple, b: tuple) -> tuple:
@@ -50,6 +84,20 @@ def _mul(p: dict, r: dict) -> dict:
     get = out.get
     for (s1, c1), n1 in p.items():
         for (s2, c2), n2 in r.items():
+            key = (_merge(s1, s2), _merge(c1, c2))
+            out[key] = get(key, 0) + n1 * n2
+    return out
+
+
+def _mul_truncated(p: dict, r: dict, order: int) -> dict:
+    """:func:`_mul` without the terms of degree > `order` in the state."""
+    out: dict = {}
+    get = out.get
+    for (s1, c1), n1 in p.items():
+        d1 = order - len(s1)
+        for (s2, c2), n2 in r.items():
+            if len(s2) > d1:
+                continue
             key = (_merge(s1, s2), _merge(c1, c2))
             out[key] = get(key, 0) + n1 * n2
     return out
@@ -80,6 +128,11 @@ def _add_into(out: dict, p: dict) -> None:
         out[key] = get(key, 0) + n
 
 
+#: Functions whose derivative sympy gives as 0 (or not at all) although they
+#: jump: refused with a state argument by ``order=2``.
+_STEPS = ("floor", "ceiling", "frac", "sign", "Heaviside", "DiracDelta")
+
+
 class Expander:
     """Expands sympy expressions over a fixed set of state symbols.
 
@@ -87,9 +140,16 @@ class Expander:
     ----------
     index : dict of sympy.Symbol to int
         The state variables and their ids (ids must be >= 0).
+    order : int, optional
+        None (default): exact expansion, a non-polynomial factor raises
+        :class:`NonPolynomial`.  2: the second-order Taylor polynomial about
+        `about` (module docstring).
+    about : dict of int to sympy expression, optional
+        With ``order=2``: the expansion point of the state variables by id
+        (parameters only; absent ids expand about 0).
     """
 
-    def __init__(self, index: dict):
+    def __init__(self, index: dict, *, order: int | None = None, about: dict | None = None):
         import sympy
 
         self.sympy = sympy
@@ -98,13 +158,36 @@ class Expander:
         self.param_id: dict = {}
         self.params: list = []
         self.cache = BuildCache()
+        self.order = order
+        self.mul = _mul if order is None else (lambda p, r: _mul_truncated(p, r, order))
+        self.shift: dict = {}
+        self._derivatives: dict = {}
+        self._dummies: list = []
+        for k, value in (about or {}).items():
+            scale, p = self._scaled(sympy.sympify(value))
+            p = p if scale == 1 and type(scale) is int else _scale(p, scale)
+            if p:
+                self.shift[k] = p
 
     def _param(self, x: Any) -> int:
         k = self.param_id.get(x)
         if k is None:
+            if not x.is_Symbol:
+                self._check_factor(x)
             k = self.param_id[x] = len(self.params)
             self.params.append(x)
         return k
+
+    def _check_factor(self, x: Any) -> None:
+        """Refuse nan, infinities, complex numbers and Floats beyond double range."""
+        S = self.sympy.S
+        bad = (S.NaN, S.Infinity, S.NegativeInfinity, S.ComplexInfinity)
+        if x in bad or x.has(*bad):
+            raise BadNumber(x, "must hold finite numbers only")
+        if x.has(S.ImaginaryUnit) or (x.is_number and x.is_extended_real is False):
+            raise BadNumber(x, "must be real (no complex number)")
+        if x.is_Float and not math.isfinite(float(x)):
+            raise BadNumber(x, "must hold numbers within double range (about 1.8e308)")
 
     def _number(self, x: Any) -> Any:
         """`x` as int, Fraction or float; None for a number kept as an opaque factor.
@@ -119,7 +202,7 @@ class Expander:
             return Fraction(int(x.p), int(x.q))
         if x.is_Float:
             f = float(x)
-            if x._prec == 53 and self.sympy.Float(f)._mpf_ == x._mpf_:
+            if math.isfinite(f) and x._prec == 53 and self.sympy.Float(f)._mpf_ == x._mpf_:
                 return f
         return None
 
@@ -129,7 +212,11 @@ class Expander:
         Raises
         ------
         NonPolynomial
-            A factor that is not a polynomial in the state variables.
+            A factor that is not a polynomial in the state variables (``order=None``).
+        NotSmooth
+            A function not twice differentiable, or not real, at the point (``order=2``).
+        BadNumber
+            nan, an infinity, a complex number or a Float beyond double range.
         """
         scale, p = self._scaled(e)
         return p if scale == 1 and type(scale) is int else _scale(p, scale)
@@ -144,7 +231,10 @@ class Expander:
         """
         k = self.index.get(e)
         if k is not None:
-            return 1, {((k,), ()): 1}
+            shift = self.shift.get(k)
+            if shift is None:
+                return 1, {((k,), ()): 1}
+            return 1, {((k,), ()): 1, **shift}
         if e.is_Symbol:
             return 1, {((), (self._param(e),)): 1}
         if e.is_Number:
@@ -172,9 +262,10 @@ class Expander:
                 if n is not None:
                     scale, args = n, args[1:]
             scale, out = _times(scale, self._scaled(args[0]))
+            mul = self.mul
             for a in args[1:]:
                 s, p = self._scaled(a)
-                out = _mul(out, p)
+                out = mul(out, p)
                 if s != 1 or type(s) is not int:
                     scale = _exact(scale * s)
             if type(scale) is int and scale != 1:
@@ -187,18 +278,89 @@ class Expander:
             if exp.is_Integer and exp > 0:
                 n = int(exp)
                 k = self.index.get(base)
-                if k is not None:
+                if k is not None and k not in self.shift:
+                    if self.order is not None and n > self.order:
+                        return 1, {}
                     return 1, {((k,) * n, ()): 1}
-                if base.is_Symbol:
+                if base.is_Symbol and k is None:
                     return 1, {((), (self._param(base),) * n): 1}
                 scale, p = self._scaled(base)
                 out = p
                 for _ in range(n - 1):
-                    out = _mul(out, p)
+                    out = self.mul(out, p)
                 return _exact(scale**n), out
         if e.free_symbols & self.state:
-            raise NonPolynomial(e)
+            if self.order is None:
+                raise NonPolynomial(e)
+            return 1, self._taylor(e)
         return 1, {((), (self._param(e),)): 1}
+
+    # -- order 2: functions of the state ------------------------------------------
+
+    def _taylor(self, e: Any) -> dict:
+        """The second-order Taylor polynomial of a function `e` of the state."""
+        from sympy.core.function import Application, AppliedUndef
+
+        if isinstance(e, AppliedUndef):
+            raise NotSmooth(e, "is an undefined function, which has no derivatives")
+        if e.is_Pow or isinstance(e, Application):
+            if type(e).__name__ in _STEPS:
+                raise NotSmooth(e, "is not differentiable (a step) where the state varies")
+        else:
+            raise NotSmooth(e, "is not a function lagrange can expand (a sympy Function or a "
+                               "power)")
+        call, moving = [], []
+        for a in e.args:
+            if a.free_symbols & self.state:
+                p = self.poly(a)
+                u0 = {key[1]: n for key, n in p.items() if not key[0]}
+                du = {key: n for key, n in p.items() if key[0]}
+                X = self._dummy(len(moving))
+                moving.append((X, self.coefficient(u0), du))
+                call.append(X)
+            else:
+                call.append(a)
+        f = e.func(*call)
+        at = {X: u0 for X, u0, _ in moving}
+        derivs = self._derivatives.get(f)
+        if derivs is None:
+            xs = [X for X, _, _ in moving]
+            derivs = self._derivatives[f] = (
+                f, [f.diff(X) for X in xs],
+                [[f.diff(xs[k], xs[m]) for m in range(k, len(xs))] for k in range(len(xs))])
+        value, grad, hess = derivs
+        out = self.poly(self._at(e, value, at, "value"))
+        for k, (_, _, du) in enumerate(moving):
+            g = self._at(e, grad[k], at, "first derivative")
+            if g != 0:
+                _add_into(out, self.mul(self.poly(g), du))
+            for m, h in enumerate(hess[k], start=k):
+                h = self._at(e, h, at, "second derivative")
+                if h != 0:
+                    half = h / 2 if m == k else h
+                    _add_into(out, self.mul(self.mul(self.poly(half), du), moving[m][2]))
+        return {key: n for key, n in out.items() if n != 0}
+
+    def _dummy(self, k: int) -> Any:
+        while len(self._dummies) <= k:
+            self._dummies.append(self.sympy.Dummy(f"u{len(self._dummies)}", real=True))
+        return self._dummies[k]
+
+    def _at(self, e: Any, d: Any, at: dict, what: str) -> Any:
+        """Derivative `d` of the function `e` at the point, checked finite, real, defined."""
+        S = self.sympy.S
+        x = d.xreplace(at)
+        if x.has(S.NaN, S.ComplexInfinity, S.Infinity, S.NegativeInfinity):
+            raise NotSmooth(e, f"is not twice differentiable at the point (its {what} there "
+                               f"is {x})")
+        if x.has(S.ImaginaryUnit) or (x.is_number and x.is_extended_real is False):
+            raise NotSmooth(e, f"is not real at the point (its {what} there is {x})")
+        from sympy import Derivative, DiracDelta, Heaviside, Piecewise, Subs, sign
+
+        if x.has(Derivative, Subs, DiracDelta, Heaviside, sign, Piecewise):
+            raise NotSmooth(e, f"is not twice differentiable at the point, or lagrange cannot "
+                               f"decide it (its {what} there is {x})")
+        return x
 
     def coefficient(self, terms: dict) -> Any:
         """The sympy expression of ``{param ids: number}``."""
@@ -273,9 +435,21 @@ def _class_key(cls: type) -> tuple:
     return k
 
 
+_BASIC: list = []
+
+
+def _basic() -> type:
+    """``sympy.Basic``, imported at first use (``import lagrange`` does not load sympy)."""
+    if not _BASIC:
+        from sympy import Basic
+
+        _BASIC.append(Basic)
+    return _BASIC[0]
+
+
 def _sort_key(x: Any) -> Any:
     """A key whose order is ``Basic.compare``'s, for Symbols, Numbers and their powers."""
-    if isinstance(x, Basic):
+    if isinstance(x, _basic()):
         content = x._hashable_content()
         return (_class_key(type(x)), len(content), *map(_sort_key, content))
     if isinstance(x, (str, int, bool, tuple)):

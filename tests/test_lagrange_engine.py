@@ -187,18 +187,39 @@ def test_cubic_spring_is_not_linear():
         derive(T, Pi + k1 * x1**4 / 4, R, [x1, x2], [v1, v2])
 
 
-def test_constant_force_is_refused():
+def test_linear_term_of_pi_is_a_constant_force():
+    # gravity m g x on the first mass: F = -dPi/dq = (-m1 g, 0); C, M, B unchanged
     g = sp.Symbol("g")
     T, Pi, R = chain()
-    with pytest.raises(NotLinearError, match="constant generalized force"):
-        derive(T, Pi + m1 * g * x1, R, [x1, x2], [v1, v2])
-    with pytest.raises(NotLinearError, match="R: a term linear"):
+    eom = derive(T, Pi + m1 * g * x1, R, [x1, x2], [v1, v2])
+    plain = derive(T, Pi, R, [x1, x2], [v1, v2])
+    assert eom.F == sp.Matrix([[-m1 * g], [0]])
+    assert isinstance(eom.F, sp.ImmutableMatrix) and eom.F.shape == (2, 1)
+    assert (eom.M, eom.B, eom.C) == (plain.M, plain.B, plain.C)
+    assert plain.F == sp.zeros(2, 1)
+    # the static deflection C q_s = F of the chain: both masses sag by m1 g / k1
+    qs = eom.C.LUsolve(eom.F)
+    assert sp.simplify(qs - sp.Matrix([-m1 * g / k1, -m1 * g / k1])) == sp.zeros(2, 1)
+    # the equations carry F on the right-hand side
+    t = sp.Symbol("t")
+    eq1 = eom.equations()[0]
+    assert sp.expand(eq1.rhs + m1 * g) == 0 and sp.Function("x1")(t) in eq1.lhs.atoms(
+        sp.Function)
+
+
+def test_linear_terms_of_r_and_t_are_refused():
+    T, Pi, R = chain()
+    with pytest.raises(NotLinearError, match=r"^R: a term linear in q' .*got term 3\*v2$"):
         derive(T, Pi, R + 3 * v2, [x1, x2], [v1, v2])
+    with pytest.raises(KineticEnergyError,
+                       match=r"^T: must be a quadratic form .*got term m1\*v1$"):
+        derive(T + m1 * v1, Pi, R, [x1, x2], [v1, v2])
 
 
 def test_nonpolynomial_energy_is_refused():
     th, om, m, g, L = sp.symbols("theta omega m g L")
-    with pytest.raises(NotLinearError, match="linearise first"):
+    with pytest.raises(NotLinearError, match=r"got factor cos\(theta\) \(for smooth "
+                                             r"energies use lagrange.linearize\)"):
         derive(half * m * L**2 * om**2, m * g * L * (1 - sp.cos(th)), 0, [th], [om])
 
 
