@@ -8,10 +8,14 @@ mass-spring-damper system with its coordinates, and it returns
 kinematics) about a point.  Massless coordinates are eliminated by static
 condensation (``massless=``, :class:`Recovery`).
 
-The energies are sympy expressions (matrices in symbols or numbers).
-``import lagrange`` does not import sympy.
+The energies are sympy expressions (matrices in symbols or numbers) or
+expressions of the numeric algebra :data:`NUMERIC` (float ndarrays, no
+sympy, for speed); an energy writer can serve both through the
+:class:`Algebra` namespace (:mod:`lagrange.algebra`).  ``import lagrange``
+does not import sympy.
 """
 
+from .algebra import NUMERIC, SYMBOLIC, Algebra, NumericAlgebra, SymbolicAlgebra
 from .engine import derive, linearize
 from .eom import LinearEOM, Recovery
 from .exceptions import (
@@ -25,11 +29,16 @@ from .exceptions import (
     NotLinearError,
     NotSmoothError,
 )
+from .jet import Jet, Variable
 
 __all__ = [
+    "NUMERIC",
+    "SYMBOLIC",
+    "Algebra",
     "CoordinateError",
     "EnergyFormError",
     "InvalidNumberError",
+    "Jet",
     "KineticEnergyError",
     "LagrangeError",
     "LinearEOM",
@@ -37,7 +46,10 @@ __all__ = [
     "MasslessError",
     "NotLinearError",
     "NotSmoothError",
+    "NumericAlgebra",
     "Recovery",
+    "SymbolicAlgebra",
+    "Variable",
     "derive",
     "linearize",
 ]

@@ -27,6 +27,8 @@ equations and 4.7 s to the matrices (``benchmarks/symbolic.py``).
 :func:`linearize` reads the same coefficients off the second-order Taylor
 polynomials of the energies instead, and ``massless`` coordinates are
 eliminated afterwards by static condensation (:mod:`lagrange.condense`).
+Energies written in the numeric algebra (:mod:`lagrange.algebra`) go to
+:mod:`lagrange.numeric`, which applies the same rules to float Hessians.
 """
 
 from __future__ import annotations
@@ -147,6 +149,10 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
     --------
     linearize : the same from non-polynomial (exact) kinematics.
     """
+    if _numeric(q):
+        from .numeric import derive_numeric
+
+        return derive_numeric(T, Pi, R, q, qdot, h=h, hdot=hdot, massless=massless)
     return _symbolic(T, Pi, R, q, qdot, h, hdot, massless=massless, order=None, about=None)
 
 
@@ -214,7 +220,21 @@ def linearize(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | N
     >>> eom.M, eom.C, eom.F
     (Matrix([[l**2*m]]), Matrix([[g*l*m]]), Matrix([[0]]))
     """
+    if _numeric(q):
+        from .numeric import derive_numeric
+
+        return derive_numeric(T, Pi, R, q, qdot, h=h, hdot=hdot, massless=massless,
+                              linear=True, about=about)
     return _symbolic(T, Pi, R, q, qdot, h, hdot, massless=massless, order=2, about=about)
+
+
+def _numeric(q: Any) -> bool:
+    from .jet import Variable
+
+    try:
+        return any(isinstance(x, Variable) for x in q)
+    except TypeError:
+        return False
 
 
 # -- the sympy path ------------------------------------------------------------
