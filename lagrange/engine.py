@@ -93,9 +93,12 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
         Coordinates of q with no inertia and no damping (a wheel node between a
         spring and a tire): eliminated by static condensation,
         ``C_qq - C_qy C_yy^-1 C_yq`` and likewise for Kh and F
-        (:func:`lagrange.condense.condense`; symbolic entries in its canonical
-        form).  The result keeps the other coordinates, in q's order, and
-        gives the eliminated ones as ``recovery``.
+        (:mod:`lagrange.condense`; symbolic entries in the canonical form
+        described there: per group of eliminated nodes one fraction by
+        ``sympy.cancel``).  They are passed inside `q` (their rates inside
+        `qdot`, so that a term of T or R in them is recognised and refused).
+        The result keeps the other coordinates, in q's order, and gives the
+        eliminated ones as ``recovery``.
 
     Returns
     -------
@@ -256,16 +259,17 @@ def _symbolic(T: Any, Pi: Any, R: Any, q: Any, qdot: Any, h: Any, hdot: Any, *,
     main = _acc()
     groups = _Groups(ys)
     for name, expr in energies.items():
+        place = _Placer(name, v, terms, ys)
         if ys and name == "Pi":
             # each term of Pi is read alone, to know which eliminated node it belongs to
             for arg in sympy.Add.make_args(expr):
                 poly = terms.poly(name, arg)
                 acc = groups.acc_of(poly)
                 for coeff, mono in terms.items(name, poly):
-                    _place(name, coeff, mono, main if acc is None else acc, v, terms, ys)
+                    place(coeff, mono, main if acc is None else acc)
             continue
         for coeff, mono in terms.items(name, terms.poly(name, expr)):
-            _place(name, coeff, mono, main, v, terms, ys)
+            place(coeff, mono, main)
 
     kept = tuple(i for i in range(n) if i not in ys)
     shapes = {"M": (n, n), "B": (n, n), "C": (n, n), "Kh": (n, nh), "Bh": (n, nh), "F": (n, 1)}
@@ -348,55 +352,69 @@ class _Groups:
 
 # -- placing a coefficient --------------------------------------------------
 
-def _place(name: str, coeff: Any, mono: tuple[int, ...], acc: dict, v: Any, terms: _Terms,
-           massless: tuple) -> None:
-    """Put one term ``coeff * prod(mono)`` of energy `name` where :func:`rule` says.
+class _Placer:
+    """Puts the terms ``coeff * prod(mono)`` of one energy where :func:`rule` says.
 
-    `coeff` is a ``(param ids, number)`` pair of :class:`_Terms`;
-    ``terms.sympy_of(coeff)`` shows it in messages.
+    A coefficient is a ``(param ids, number)`` pair of :class:`_Terms`
+    (``terms.sympy_of(coeff)`` shows it in messages).  The rule of a monomial
+    is looked up once per call of derive.
     """
-    stride = v.stride
-    r = rule(name, tuple(k // stride for k in mono))
-    if r.action == "ignore":
-        return
-    if r.action == "error":
-        raise r.error(r.message + v.show(terms.sympy_of(coeff), mono))
-    i = mono[0] % stride
-    if massless and r.target in ("M", "B", "Bh"):
-        hit = [k for k in mono if k // stride == QD and k % stride in massless]
+
+    def __init__(self, name: str, v: Any, terms: _Terms, massless: tuple):
+        from .polynomial import exact_product
+
+        self.name, self.v, self.terms, self.massless = name, v, terms, massless
+        self.rules: dict = {}
+        self.times = exact_product
+
+    def __call__(self, coeff: tuple, mono: tuple[int, ...], acc: dict) -> None:
+        r = self.rules.get(mono)
+        stride = self.v.stride
+        if r is None:
+            r = self.rules[mono] = rule(self.name, tuple(k // stride for k in mono))
+        action = r.action
+        if action == "ignore":
+            return
+        if action == "error":
+            raise r.error(r.message + self.show(coeff, mono))
+        if self.massless and r.target in ("M", "B", "Bh"):
+            self._massless(coeff, mono)
+        params, number = coeff
+        if number.__class__ is float and not math.isfinite(number):
+            self._overflow(coeff, mono)
+        i = mono[0] % stride
+        if action == "force":
+            acc["F"].setdefault((i, 0), []).append((params, -number))
+            return
+        entries = acc[r.target]
+        j = mono[1] % stride
+        if action == "rhs":
+            entries.setdefault((i, j), []).append((params, -number))
+        elif i == j:                    # 1/2 x^T A x: x_i**2 holds A_ii/2
+            doubled = self.times(2, number)
+            if doubled.__class__ is float and not math.isfinite(doubled):
+                self._overflow((params, doubled), mono)
+            entries.setdefault((i, i), []).append((params, doubled))
+        else:                           # ... and x_i x_j (i < j) holds A_ij
+            entries.setdefault((i, j), []).append(coeff)
+            entries.setdefault((j, i), []).append(coeff)
+
+    def show(self, coeff: tuple, mono: tuple) -> str:
+        return self.v.show(self.terms.sympy_of(coeff), mono)
+
+    def _massless(self, coeff: tuple, mono: tuple) -> None:
+        v = self.v
+        hit = [k for k in mono if k // v.stride == QD and k % v.stride in self.massless]
         if hit:
-            y = v.q[hit[0] % stride]
-            what = "inertia (a term of T" if name == "T" else "damping (a term of R"
+            y = v.q[hit[0] % v.stride]
+            what = "inertia (a term of T" if self.name == "T" else "damping (a term of R"
             raise MasslessError(f"massless: coordinate {y} has {what} in its rate), got term "
-                                f"{v.show(terms.sympy_of(coeff), mono)}")
-    if r.action == "force":
-        _append(acc["F"], (i, 0), _times(-1, coeff), name, mono, v, terms)
-        return
-    j = mono[1] % stride
-    if r.action == "rhs":
-        _append(acc[r.target], (i, j), _times(-1, coeff), name, mono, v, terms)
-    elif i == j:                        # 1/2 x^T A x: x_i**2 holds A_ii/2
-        _append(acc[r.target], (i, i), _times(2, coeff), name, mono, v, terms)
-    else:                               # ... and x_i x_j (i < j) holds A_ij
-        _append(acc[r.target], (i, j), coeff, name, mono, v, terms)
-        _append(acc[r.target], (j, i), coeff, name, mono, v, terms)
+                                f"{self.show(coeff, mono)}")
 
-
-def _append(entries: dict, ij: tuple, coeff: tuple, name: str, mono: tuple, v: Any,
-            terms: _Terms) -> None:
-    number = coeff[1]
-    if type(number) is float and not math.isfinite(number):
-        raise InvalidNumberError(f"{name}: a float coefficient overflows double precision "
+    def _overflow(self, coeff: tuple, mono: tuple) -> None:
+        raise InvalidNumberError(f"{self.name}: a float coefficient overflows double precision "
                                  f"(or is not finite), got term "
-                                 f"{v.show(terms.sympy_of((coeff[0], 1)), mono)} times {number}")
-    entries.setdefault(ij, []).append(coeff)
-
-
-def _times(k: int, coeff: tuple) -> tuple:
-    """A coefficient ``(param ids, number)`` scaled by the number k."""
-    from .polynomial import exact_product
-
-    return (coeff[0], exact_product(k, coeff[1]))
+                                 f"{self.show((coeff[0], 1), mono)} times {coeff[1]}")
 
 
 # -- the tests of M and of C_yy ---------------------------------------------------

@@ -39,7 +39,7 @@ class Recovery:
     Gh : ImmutableMatrix or ndarray, shape (len(y), len(h))
     g0 : ImmutableMatrix or ndarray, shape (len(y), 1)
         Units of y per unit of q, of h, and units of y.  Symbolic entries in
-        the canonical form of :func:`lagrange.condense.condense`.
+        the canonical form of :func:`lagrange.condense.canonical`.
     """
 
     y: tuple
