@@ -55,11 +55,24 @@ class Algebra(ABC):
 
     @abstractmethod
     def variables(self, names: Iterable[str], *, at: Sequence[float] | None = None) -> tuple:
-        """New variables called `names` (coordinates, rates or inputs)."""
+        """New variables called `names` (coordinates, rates or inputs).
+
+        Parameters
+        ----------
+        names : iterable of str
+        at : sequence of float, optional
+            The expansion point, one value per name (numeric algebra only; the
+            symbolic one takes its point in ``linearize(about=)``).
+
+        Returns
+        -------
+        tuple
+            One variable per name, in order.
+        """
 
     @abstractmethod
     def sum(self, terms: Iterable[Any]) -> Any:
-        """The sum of `terms`."""
+        """The sum of `terms` (numbers and expressions); 0 for none."""
 
     @abstractmethod
     def rational(self, p: int, q: int) -> Any:
@@ -136,7 +149,19 @@ class NumericAlgebra(Algebra):
     (default 0): every expression written with them is its second-order
     Taylor polynomial about that point, which :func:`lagrange.derive` reads
     (refusing anything that was truncated, as the sympy path does) and
-    :func:`lagrange.linearize` reads as it is.
+    :func:`lagrange.linearize` reads as it is.  The coordinates of the
+    result are the deviations from that point.
+
+    Examples
+    --------
+    A pendulum of 2 kg on a 1.5 m arm, exact kinematics, about the bottom:
+
+    >>> from lagrange import NUMERIC as ns, linearize
+    >>> (th,), (om,) = ns.variables(["theta"]), ns.variables(["omega"])
+    >>> eom = linearize(ns.half * 2.0 * 1.5**2 * om**2, -2.0 * 9.81 * 1.5 * ns.cos(th), 0.0,
+    ...                 [th], [om])
+    >>> eom.M, eom.C
+    (array([[4.5]]), array([[29.43]]))
     """
 
     name = "numeric"

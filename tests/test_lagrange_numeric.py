@@ -368,3 +368,22 @@ def test_sum_and_operators_agree():
     assert ns.sum([1.0, 2]) == 3.0
     assert repr(x) == "Variable('x', at=0.0)" and str(x) == "x"
     assert lagrange.Variable is type(x)
+
+
+def test_numeric_equations_carry_the_force_and_the_recovery_checks_its_input():
+    qn = variables(NUMERIC, 2, 1)
+    eom = derive(*quarter_car(NUMERIC, QC, *qn), *qn[:2], h=qn[2], hdot=qn[3])
+    t = sp.Symbol("t")
+    eq_s, eq_u = eom.equations()
+    zs, zu, r = (sp.Function(n)(t) for n in ("x0", "x1", "h0"))
+    assert sp.expand(eq_s.lhs - (400.0 * zs.diff(t, 2) + 1500.0 * (zs - zu).diff(t)
+                                 + 2.2e4 * (zs - zu))) == 0
+    assert sp.expand(eq_s.rhs + 400.0 * 9.80665) == 0
+    assert sp.expand(eq_u.rhs - (-45.0 * 9.80665 + 1.9e5 * r + 80.0 * r.diff(t))) == 0
+    ns = NUMERIC
+    (x, y), (v, w), _, _ = variables(ns, 2, 0)
+    red = derive(ns.half * v**2, ns.half * (x - y) ** 2 + ns.half * y**2, 0.0, [x, y], [v, w],
+                 massless=[y])
+    np.testing.assert_allclose(red.recovery([2.0]), [1.0], rtol=1e-15)
+    with pytest.raises(CoordinateError, match="Recovery: 1 coordinates and 0 inputs needed"):
+        red.recovery([1.0, 2.0])
