@@ -387,3 +387,20 @@ def test_numeric_equations_carry_the_force_and_the_recovery_checks_its_input():
     np.testing.assert_allclose(red.recovery([2.0]), [1.0], rtol=1e-15)
     with pytest.raises(CoordinateError, match="Recovery: 1 coordinates and 0 inputs needed"):
         red.recovery([1.0, 2.0])
+
+
+def test_numeric_exact_lever_with_a_massless_node_linearises_to_fig_3b():
+    # the arm of length L pivoted on the body, the wheel node y at its end, the spring at s
+    ns = NUMERIC
+    L, s, cr, cg, m = 0.5, 0.35, 4.0e4, 2.0e5, 400.0
+    (zs, y), (vs, vy), (r,), (rd,) = (ns.variables(["zs", "y"]), ns.variables(["vs", "vy"]),
+                                      ns.variables(["r"]), ns.variables(["rd"]))
+    phi = ns.asin((y - zs) / L)
+    Pi = ns.sum([ns.half * cr * (s * ns.sin(phi)) ** 2, ns.half * cg * (y - r) ** 2])
+    eom = linearize(ns.half * m * vs**2, Pi, 0.0, [zs, y], [vs, vy], h=[r], hdot=[rd],
+                    massless=[y])
+    k = cr * (s / L) ** 2
+    np.testing.assert_allclose(eom.C, [[k * cg / (k + cg)]], rtol=1e-13)
+    np.testing.assert_allclose(eom.Kh, [[k * cg / (k + cg)]], rtol=1e-13)
+    with pytest.raises(NotLinearError, match="asin"):
+        derive(ns.half * m * vs**2, Pi, 0.0, [zs, y], [vs, vy], h=[r], hdot=[rd], massless=[y])
