@@ -23,6 +23,10 @@ side (round-robin) in the same run:
    pitch in every spring and damper deflection), symbolic (all parameters
    symbols) and numeric, against the small-angle energies through
    :func:`lagrange.derive`; the results must be equal.
+4. **Condensation.**  The reduced model written with a massless node per
+   wheel (spring to the body, tire to the road) and condensed by
+   ``derive(..., massless=)``, symbolic and numeric, must equal the reduced
+   model that writes the series rate of eq. (1) in directly.
 
 The writer here stands in for the energy side's own generic writer (the
 vehicle physics of SPEC.md section 5, ``ridecomfort.energy``), written for
@@ -56,12 +60,17 @@ EXACT_SIZES = (Size(4, 5), Size(4, 12))
 # -- a generic energy writer (SPEC.md section 5) ---------------------------------------
 
 def write(ns: Any, v: Any, P: Any, q: tuple, qd: tuple, h: tuple, hd: tuple, *,
-          exact: bool = False) -> tuple:
+          exact: bool = False, massless_wheels: bool = False) -> tuple:
     """T, Pi, R of vehicle `v` in the algebra `ns`, parameters `P` (numbers or symbols).
 
     A point (x, y) of a rigid body moves by ``w = z - y roll + x pitch``, or
     with ``exact`` by the true rotations Ry(-pitch) Rx(-roll),
     ``w = z + x sin(pitch) - y sin(roll) cos(pitch)`` (and its exact rate).
+    With ``massless_wheels`` (a vehicle with wheel DOF) the wheels are the
+    paper's reduced model written with a node: no mass, the spring c from
+    the body to the node, the tire cg from the node to the road, the damper
+    k from the body to the road (no tire damping); the nodes are for
+    ``derive(..., massless=)``.
     """
     pos = dict(zip(v.dof, q, strict=True))
     vel = dict(zip(v.dof, qd, strict=True))
@@ -94,7 +103,8 @@ def write(ns: Any, v: Any, P: Any, q: tuple, qd: tuple, h: tuple, hd: tuple, *,
 
     def element(c: Any, k: Any, a: tuple, b: tuple) -> None:
         """A spring c and damper k between motions a and b (each (w, w'))."""
-        Pi.append(half * c * (a[0] - b[0]) ** 2)
+        if c != 0:
+            Pi.append(half * c * (a[0] - b[0]) ** 2)
         if k != 0:
             R.append(half * k * (a[1] - b[1]) ** 2)
 
@@ -126,9 +136,15 @@ def write(ns: Any, v: Any, P: Any, q: tuple, qd: tuple, h: tuple, hd: tuple, *,
                 element(ax.c, ax.k, at, road)
                 continue
             wheel = f"w{j}{side}"
+            node = (pos[f"{wheel}.z"], vel[f"{wheel}.z"])
+            if massless_wheels:
+                element(ax.c, 0, node, at)
+                element(ax.cg, 0, node, road)
+                element(0, ax.k, at, road)
+                continue
             rigid(wheel, ax.mu, None, None)
-            element(ax.c, ax.k, (pos[f"{wheel}.z"], vel[f"{wheel}.z"]), at)
-            element(ax.cg, ax.kg, (pos[f"{wheel}.z"], vel[f"{wheel}.z"]), road)
+            element(ax.c, ax.k, node, at)
+            element(ax.cg, ax.kg, node, road)
     return ns.sum(T), ns.sum(Pi), ns.sum(R)
 
 
@@ -400,6 +416,62 @@ def _exact(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
     return table
 
 
+def _condensed(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
+    """The reduced model with explicit massless wheel nodes, condensed by the engine."""
+    import numpy as np
+
+    from lagrange import NUMERIC, SYMBOLIC, derive
+    from ridecomfort import Vehicle
+    from ridecomfort.energy import derive_system
+    from ridecomfort.parameters import parameters
+
+    from .vehicles import vehicle_dict
+
+    table = Table("The reduced model by condensation (a massless node per wheel) against the "
+                  "reduced model of eq. (1)", ["DOF kept", "massless nodes",
+                                               "symbolic derive(massless=)",
+                                               "numeric write + derive(massless=)"])
+    for size in sizes:
+        v = vehicle(size)
+        say(f"engine: condensation at {size.n_dof} DOF")
+        d = vehicle_dict(size)
+        d["unsprung"] = False
+        for a in d["axle"]:
+            del a["unsprung_mass"], a["tire_damping"]
+        reduced = derive_system(Vehicle.from_dict(d))   # c_Sigma of eq. (1) written in
+        nodes = [i for i, name in enumerate(v.dof) if name.startswith("w")]
+
+        def run(ns: Any, P: Any, v: Any = v, nodes: list = nodes) -> Any:
+            q, qd, h, hd = _vars(ns, v)
+            E = write(ns, v, P, q, qd, h, hd, massless_wheels=True)
+            return derive(*E, q, qd, h=h, hdot=hd, massless=[q[i] for i in nodes])
+
+        Ps, Pn = parameters(v, symbolic=True), parameters(v)
+        times = side_by_side({"symbolic": lambda Ps=Ps: run(SYMBOLIC, Ps),
+                              "numeric": lambda Pn=Pn: run(NUMERIC, Pn)}, rounds=rounds,
+                             setup=_clear)
+        num, sym = run(NUMERIC, Pn), run(SYMBOLIC, Ps)
+        at = {k: float(x) for k, x in Ps.values.items()}
+        sym_at = {k: np.array(getattr(sym, k).xreplace(at).tolist(), float).reshape(
+            getattr(sym, k).shape) for k in ("M", "B", "C", "Kh", "Bh")}
+        sec.checks[f"{size.n_dof} DOF: condensed == eq. (1) reduced model (numeric)"] = \
+            _close(num, reduced)
+        sec.checks[f"{size.n_dof} DOF: condensed == eq. (1) reduced model (symbolic)"] = all(
+            np.allclose(sym_at[k], getattr(reduced, k), rtol=1e-12,
+                        atol=1e-12 * np.abs(getattr(reduced, k)).max(initial=1.0))
+            for k in sym_at)
+        table.rows.append([num.n_dof, len(nodes), fmt_time(times["symbolic"][0]),
+                           fmt_time(times["numeric"][0])])
+        sec.data.setdefault("condensed", []).append(
+            {"n_dof": num.n_dof, "nodes": len(nodes), **{k: t[0] for k, t in times.items()}})
+    table.notes.append("the wheels of the vehicle written as nodes without mass: spring c "
+                       "body-node, tire cg node-road, damper k body-road; eliminated by "
+                       "lagrange.derive(..., massless=); compared entry by entry with "
+                       "ridecomfort's reduced model (c_Sigma of eq. (1)). Symbolic: sympy "
+                       "cache cleared before each run.")
+    return table
+
+
 def run(*, quick: bool = False, progress: Callable | None = None) -> Section:
     """Measure (`quick`: two sizes, three rounds)."""
     say = progress or (lambda msg: None)
@@ -410,6 +482,7 @@ def run(*, quick: bool = False, progress: Callable | None = None) -> Section:
     sec.tables.append(_entries(sec, sizes[-1] if quick else Size(4, 12), rounds, say))
     sec.tables.append(_numeric(sec, sizes[-2:] if quick else sizes[2:], rounds, say))
     sec.tables.append(_exact(sec, EXACT_SIZES[:1] if quick else EXACT_SIZES, rounds, say))
+    sec.tables.append(_condensed(sec, EXACT_SIZES[:1] if quick else EXACT_SIZES, rounds, say))
     return sec
 
 

@@ -94,6 +94,7 @@ def condense_symbolic(full: dict, parts: Sequence[tuple[list, dict]], kept: Sequ
     Gq = sympy.zeros(len(ys), len(kept))
     Gh = sympy.zeros(len(ys), nh)
     g0 = sympy.zeros(len(ys), 1)
+    frac = _Fractions()
     for members, mats in parts:
         C, Kh, F = mats["C"], mats["Kh"], mats["F"]
         touched = [i for i in kept
@@ -101,25 +102,27 @@ def condense_symbolic(full: dict, parts: Sequence[tuple[list, dict]], kept: Sequ
                    or any(Kh[i, k] != 0 for k in range(nh)) or F[i, 0] != 0]
         Cyy = C.extract(members, members)
         _check_regular(Cyy, [v.q[y] for y in members], draws)
-        Cyk = C.extract(members, touched)
-        rhs = Cyk.row_join(Kh.extract(members, list(range(nh)))).row_join(F.extract(members, [0]))
-        X = rhs / Cyy[0, 0] if len(members) == 1 else Cyy.LUsolve(rhs)
-        Cky = C.extract(touched, members)
-        corr = Cky * X
+        # C_yy^-1 = adj(C_yy) / det(C_yy): every entry below is (polynomial) / det
+        det = Cyy[0, 0] if len(members) == 1 else sympy.expand(Cyy.det(method="berkowitz"))
+        adj = sympy.ones(1, 1) if len(members) == 1 else Cyy.adjugate(method="berkowitz")
+        rhs = (C.extract(members, touched).row_join(Kh.extract(members, list(range(nh))))
+               .row_join(F.extract(members, [0])))
+        X = (adj * rhs).applyfunc(sympy.expand)             # C_yy^-1 rhs = X / det
+        corr = (C.extract(touched, members) * X).applyfunc(sympy.expand)
         t = len(touched)
         for a, i in enumerate(touched):
             for b, j in enumerate(touched):
-                _add(extra["C"], (where[i], where[j]), C[i, j] - corr[a, b])
+                frac.add(extra["C"], (where[i], where[j]), C[i, j] * det - corr[a, b], det)
             for k in range(nh):
-                _add(extra["Kh"], (where[i], k), Kh[i, k] - corr[a, t + k])
-            _add(extra["F"], (where[i], 0), F[i, 0] - corr[a, t + nh])
+                frac.add(extra["Kh"], (where[i], k), Kh[i, k] * det - corr[a, t + k], det)
+            frac.add(extra["F"], (where[i], 0), F[i, 0] * det - corr[a, t + nh], det)
         for r, y in enumerate(members):
             row = row_of_y[y]
             for b, j in enumerate(touched):
-                Gq[row, where[j]] = canonical(-X[r, b])
+                Gq[row, where[j]] = frac(-X[r, b], det)
             for k in range(nh):
-                Gh[row, k] = canonical(X[r, t + k])
-            g0[row, 0] = canonical(X[r, t + nh])
+                Gh[row, k] = frac(X[r, t + k], det)
+            g0[row, 0] = frac(X[r, t + nh], det)
 
     reduced = {}
     for key in ("C", "Kh", "F"):
@@ -133,10 +136,40 @@ def condense_symbolic(full: dict, parts: Sequence[tuple[list, dict]], kept: Sequ
                      sympy.ImmutableMatrix(g0))
 
 
-def _add(into: dict, ij: tuple, e: Any) -> None:
-    e = canonical(e)
-    if e != 0:
-        into.setdefault(ij, []).append(e)
+class _Fractions:
+    """``p/q`` (polynomials) in the canonical form of :func:`canonical`, within one call.
+
+    The core of ``sympy.cancel`` (cancellation in sympy's polynomial ring
+    over the symbols of p and q) without its preprocessing, which costs 15x
+    more here; the tests check that the two agree.  Results are remembered
+    for the call (the left and right wheels of an axle give the same ones).
+    """
+
+    def __init__(self) -> None:
+        self.memo: dict = {}
+
+    def __call__(self, p: Any, q: Any) -> Any:
+        import sympy
+
+        p = sympy.expand(p)
+        if p == 0:
+            return sympy.S.Zero
+        if not (p.free_symbols or q.free_symbols):
+            return p / q
+        out = self.memo.get((p, q))
+        if out is None:
+            from sympy.polys.rings import sring
+
+            _, (P, Q) = sring((p, q))
+            P, Q = P.cancel(Q)
+            out = self.memo[(p, q)] = P.as_expr() / Q.as_expr()
+        return out
+
+    def add(self, into: dict, ij: tuple, p: Any, q: Any) -> None:
+        """Append ``p/q`` to the pieces of entry `ij` unless it is 0."""
+        e = self(p, q)
+        if e != 0:
+            into.setdefault(ij, []).append(e)
 
 
 def _no_stiffness(name: Any) -> MasslessError:
@@ -210,16 +243,17 @@ def condense_numeric(C: Any, Kh: Any, F: Any, kept: Sequence[int], ys: Sequence[
     import numpy as np
 
     kept, ys = list(kept), list(ys)
-    Cyy = C[np.ix_(ys, ys)]
-    for r, y in enumerate(ys):
-        if not Cyy[r].any():
-            raise _no_stiffness(names[y])
+    Cy = C[ys]
+    Cyy = Cy[:, ys]
+    empty = ~Cyy.any(axis=1)
+    if empty.any():
+        raise _no_stiffness(names[ys[int(np.flatnonzero(empty)[0])]])
     _check_rank(Cyy, [names[y] for y in ys])
-    Cky = C[np.ix_(kept, ys)]
-    rhs = np.hstack([C[np.ix_(ys, kept)], Kh[ys], F[ys]])
+    Cky = C[kept][:, ys]
+    rhs = np.hstack([Cy[:, kept], Kh[ys], F[ys]])
     X = np.linalg.solve(Cyy, rhs)
     k, nh = len(kept), Kh.shape[1]
     corr = Cky @ X
-    return (C[np.ix_(kept, kept)] - corr[:, :k], Kh[kept] - corr[:, k:k + nh],
+    return (C[kept][:, kept] - corr[:, :k], Kh[kept] - corr[:, k:k + nh],
             F[kept] - corr[:, k + nh:], 0.0 - X[:, :k], X[:, k:k + nh] + 0.0,
             X[:, k + nh:] + 0.0)

@@ -94,7 +94,7 @@ def derive_numeric(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any
             if not np.isfinite(A).all():
                 raise InvalidNumberError(f"{key}: the condensed entries overflow double "
                                          f"precision")
-        M, B, Bh = M[np.ix_(kept, kept)], B[np.ix_(kept, kept)], Bh[kept]
+        M, B, Bh = M[kept][:, kept], B[kept][:, kept], Bh[kept]
         q, qdot = tuple(q[i] for i in kept), tuple(qdot[i] for i in kept)
         recovery = Recovery(tuple(order[i] for i in ys), q, h, Gq, Gh, g0)
     if not M.diagonal().all():
@@ -373,6 +373,9 @@ def _refuse(name: str, g: np.ndarray, Hess: np.ndarray, gmask: np.ndarray,
 
 def _check_massless(M: Any, B: Any, Bh: Any, ys: tuple, q: tuple, qdot: tuple,
                     hdot: tuple) -> None:
+    rows = list(ys)
+    if not (M[rows].any() or B[rows].any() or Bh[rows].any()):
+        return
     for y in ys:
         for what, A, cols, energy in (("inertia", M, qdot, "T"), ("damping", B, qdot, "R"),
                                       ("damping", Bh, hdot, "R")):

@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import assume, given, settings
+from hypothesis import strategies as st
 
 from lagrange import CoordinateError, MasslessError, Recovery, derive
 
@@ -215,3 +217,27 @@ def test_bad_massless_arguments():
         derive(*args, h=[h], hdot=[hd], massless=[zs, y])
     with pytest.raises(CoordinateError, match="massless: must be a sequence"):
         derive(*args, h=[h], hdot=[hd], massless=y)
+
+
+# -- the canonical form --------------------------------------------------------------------
+
+_A = sp.symbols("a b c")
+
+
+@st.composite
+def _polynomial(draw):
+    terms = draw(st.lists(st.tuples(st.sampled_from([1, -1, 2, -3, sp.Rational(1, 2), 5]),
+                                    st.lists(st.sampled_from(_A), max_size=2)),
+                          min_size=1, max_size=3))
+    return sp.Add(*[k * sp.Mul(*xs) for k, xs in terms])
+
+
+@settings(max_examples=40, deadline=None)
+@given(_polynomial(), _polynomial(), _polynomial())
+def test_condensation_fractions_are_sympy_cancel(f, g, d):
+    # the ring cancellation used by condense gives exactly what sympy.cancel gives
+    from lagrange.condense import _Fractions, canonical
+
+    assume(sp.expand(d) != 0 and sp.expand(f * d) != 0)
+    p, q = sp.expand(f * g), sp.expand(f * d)
+    assert _Fractions()(p, q) == sp.cancel(p / q) == canonical(p / q)
