@@ -35,13 +35,24 @@ from __future__ import annotations
 import itertools
 import math
 import numbers
+import os
+import secrets
 from typing import Any
 
 from .exceptions import InvalidNumberError, LagrangeError, NotSmoothError
 
 __all__ = ["Jet", "Variable", "jet_sum", "as_jet"]
 
+def _fresh_ids() -> None:
+    """Variable ids from a random start, new in every process (forks included), so that
+    variables unpickled from another process never take the id of a local one."""
+    global _IDS
+    _IDS = itertools.count(secrets.randbits(40) << 24)
+
+
 _IDS = itertools.count()
+_fresh_ids()
+os.register_at_fork(after_in_child=_fresh_ids)
 
 # note severities
 _DROPPED, _BAD = 1, 2

@@ -404,3 +404,25 @@ def test_numeric_exact_lever_with_a_massless_node_linearises_to_fig_3b():
     np.testing.assert_allclose(eom.Kh, [[k * cg / (k + cg)]], rtol=1e-13)
     with pytest.raises(NotLinearError, match="asin"):
         derive(ns.half * m * vs**2, Pi, 0.0, [zs, y], [vs, vy], h=[r], hdot=[rd], massless=[y])
+
+
+def _child_variable_id(_):
+    return NUMERIC.variables(["x"])[0].id
+
+
+def test_numeric_results_pickle_and_ids_differ_between_processes():
+    import multiprocessing
+    import pickle
+
+    ns = NUMERIC
+    (x, y), (v, w) = ns.variables(["x", "y"]), ns.variables(["v", "w"])
+    eom = derive(ns.half * v**2, ns.half * (x - y) ** 2 + ns.half * y**2 + x, 0.0, [x, y],
+                 [v, w], massless=[y])
+    back = pickle.loads(pickle.dumps(eom))
+    np.testing.assert_array_equal(back.C, eom.C)
+    assert back.q[0].id == x.id and back.recovery.y[0].name == "y"
+    # a forked worker draws its variable ids afresh: they cannot meet the parent's
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        child = pool.map(_child_variable_id, [0])[0]
+    here = ns.variables(["x"])[0].id
+    assert abs(child - here) > 2**20
