@@ -385,14 +385,16 @@ def _exact(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
         Ps, Pn = parameters(v, symbolic=True), parameters(v)
         exact, (q, qd, h, hd) = symbolic_energies(v, Ps, exact=True)
         small, _ = symbolic_energies(v, Ps)
-        times = side_by_side({
+        times = side_by_side({      # symbolic: one call per round, cache cleared before it
             "sym lin": lambda exact=exact, q=q, qd=qd, h=h, hd=hd: linearize(
                 *exact, q, qd, h=h, hdot=hd),
             "sym derive": lambda small=small, q=q, qd=qd, h=h, hd=hd: derive(
                 *small, q, qd, h=h, hdot=hd),
+        }, rounds=rounds, setup=_clear)
+        times.update(side_by_side({     # numeric: calls looped per round
             "num lin": lambda v=v, Pn=Pn: numeric_eom(v, Pn, exact=True, linear=True),
             "num derive": lambda v=v, Pn=Pn: numeric_eom(v, Pn),
-        }, rounds=rounds, setup=_clear)
+        }, rounds=rounds))
         a = linearize(*exact, q, qd, h=h, hdot=hd)
         b = derive(*small, q, qd, h=h, hdot=hd)
         keys = ("M", "B", "C", "Kh", "Bh", "F")
@@ -447,9 +449,9 @@ def _condensed(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
             return derive(*E, q, qd, h=h, hdot=hd, massless=[q[i] for i in nodes])
 
         Ps, Pn = parameters(v, symbolic=True), parameters(v)
-        times = side_by_side({"symbolic": lambda Ps=Ps: run(SYMBOLIC, Ps),
-                              "numeric": lambda Pn=Pn: run(NUMERIC, Pn)}, rounds=rounds,
+        times = side_by_side({"symbolic": lambda Ps=Ps: run(SYMBOLIC, Ps)}, rounds=rounds,
                              setup=_clear)
+        times.update(side_by_side({"numeric": lambda Pn=Pn: run(NUMERIC, Pn)}, rounds=rounds))
         num, sym = run(NUMERIC, Pn), run(SYMBOLIC, Ps)
         at = {k: float(x) for k, x in Ps.values.items()}
         sym_at = {k: np.array(getattr(sym, k).xreplace(at).tolist(), float).reshape(

@@ -178,9 +178,9 @@ class NumericAlgebra(Algebra):
     atan2 = staticmethod(_jet.atan2)
 
     def variables(self, names: Iterable[str], *, at: Sequence[float] | None = None) -> tuple:
-        names = [str(n) for n in names]
+        names = list(names)
         if at is None:
-            return tuple(_jet.Variable(n) for n in names)
+            return tuple(map(_jet.Variable, names))
         at = list(at)
         if len(at) != len(names):
             raise CoordinateError(f"at: one value per variable, expected {len(names)}, "

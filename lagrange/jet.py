@@ -288,11 +288,11 @@ class Variable(Jet):
 
     def __init__(self, name: str, at: float = 0.0):
         vid = next(_IDS)
-        c = _real(at, f"the point of {name}")
+        c = at if at.__class__ is float else _real(at, f"the point of {name}")
         if not math.isfinite(c):
             raise InvalidNumberError(f"at: the point of {name} must be finite, got {c!r}")
-        super().__init__(c, {vid: 1.0}, [], None)
-        self.name = str(name)
+        self.c, self.g, self.H, self.note = c, {vid: 1.0}, [], None
+        self.name = name if name.__class__ is str else str(name)
         self.id = vid
 
     def __repr__(self) -> str:
