@@ -17,9 +17,9 @@ Every coefficient must be finite (nan, infinities and overflows refused,
 with the term they are in).
 
 Speed (``python -m benchmarks.engine``): the 16-DOF, 8-input truck example
-is written with the numeric algebra in about 0.2-0.3 ms and derived here in
-about 0.1 ms, some 20x faster than the sympy path with float coefficients.
-That is 2000-3000 vehicles per second and core for the energy side, so no
+is written with the numeric algebra in 0.2-0.3 ms and derived here in
+0.12-0.18 ms, some 20x faster than the sympy path with float coefficients.
+That is 1600-2500 vehicles per second and core for the energy side, so no
 batch form (a vector of vehicles per jet coefficient) is built: a family
 campaign gets its throughput from running vehicles in parallel processes,
 and vehicles of one family need not share a topology.

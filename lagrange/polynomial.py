@@ -38,11 +38,12 @@ That shortcut uses private sympy names (``Mul._from_args``,
 kept because the gain is real at every size measured
 (``python -m benchmarks.engine``, sympy cache cleared, both interleaved):
 one entry is built 2-3x faster than by ``sympy.Add(*[sympy.Mul(...)])``
-with 1-2 terms and 10-20x faster with 3 or more (public ``Add`` sorts by
-``Basic.compare`` pairwise), so a whole symbolic ``derive`` is about 1.2-1.5x
-faster at 5 DOF and 2-2.7x at 16-35 DOF.  It pays from the first entry, so
-no size threshold is applied; if sympy moves those names the probe fails
-and the public constructors are used (same results, slower).
+with 1-2 terms and 5-19x faster with 3 or more (public ``Add`` sorts by
+``Basic.compare`` pairwise), so a whole symbolic ``derive`` is 1.3-2x faster
+at 5 DOF and 2.2-2.9x at 16-35 DOF.  It pays from the first entry and the
+smallest system, so no size threshold is applied; if sympy moves those
+names the probe fails and the public constructors are used (same results,
+slower).
 """
 
 from __future__ import annotations
