@@ -15,7 +15,7 @@ side (round-robin) in the same run:
    generic writer over :class:`lagrange.Algebra`) with the numeric algebra
    and derived by :func:`lagrange.derive` to float ndarrays, against the
    sympy path with float coefficients that the cross-check uses today
-   (``ridecomfort.energy.derive_system(vehicle)``) and against
+   (``ridecomfort.derive.energy.derive_system(vehicle)``) and against
    :func:`lagrange.derive` alone on the sympy energies; the matrices must be
    equal to round-off.
 3. **Exact kinematics.**  :func:`lagrange.linearize` of the energies with
@@ -29,7 +29,7 @@ side (round-robin) in the same run:
    model that writes the series rate of eq. (1) in directly.
 
 The writer here stands in for the energy side's own generic writer (the
-vehicle physics of SPEC.md section 5, ``ridecomfort.energy``), written for
+vehicle physics of CONTRACT.md section 5, ``ridecomfort.derive.energy``), written for
 this measurement only.
 """
 
@@ -57,7 +57,7 @@ QUICK_SIZES = (Size(2, 2, unsprung=False), Size(4, 5))
 EXACT_SIZES = (Size(4, 5), Size(4, 12))
 
 
-# -- a generic energy writer (SPEC.md section 5) ---------------------------------------
+# -- a generic energy writer (CONTRACT.md section 5) ---------------------------------------
 
 def write(ns: Any, v: Any, P: Any, q: tuple, qd: tuple, h: tuple, hd: tuple, *,
           exact: bool = False, massless_wheels: bool = False) -> tuple:
@@ -224,7 +224,7 @@ def _builders(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
 
     import lagrange.polynomial as poly
     from lagrange import derive
-    from ridecomfort.energy import energies
+    from ridecomfort.derive.energy import energies
 
     table = Table("Private sympy constructors against the public ones: lagrange.derive, "
                   "symbolic, cache cleared", ["DOF", "private (shortcut)", "public Add/Mul",
@@ -274,7 +274,7 @@ def _entries(sec: Section, size: Size, rounds: int, say: Callable) -> Table:
 
     import lagrange.polynomial as poly
     from lagrange import derive
-    from ridecomfort.energy import energies
+    from ridecomfort.derive.energy import energies
 
     say(f"engine: builders per entry at {size.n_dof} DOF")
     E = energies(vehicle(size), symbolic=True)
@@ -322,9 +322,9 @@ def _entries(sec: Section, size: Size, rounds: int, say: Callable) -> Table:
 
 def _numeric(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
     from lagrange import NUMERIC, derive
-    from ridecomfort.energy import derive_system, energies
+    from ridecomfort.derive.energy import derive_system, energies
+    from ridecomfort.derive.parameters import parameters
     from ridecomfort.examples import load_example
-    from ridecomfort.parameters import parameters
 
     table = Table("The numeric path against the sympy path with float coefficients",
                   ["vehicle", "DOF", "sympy path (derive_system)", "lagrange.derive on sympy",
@@ -364,7 +364,7 @@ def _numeric(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
                                       total < 1e-3, "writing the energies included"))
     table.notes.append("numeric total = write (the energies with lagrange.NUMERIC, variables "
                        "made) + derive (to float ndarrays); vehicles/s on one core from the "
-                       "total; sympy path = ridecomfort.energy.derive_system(vehicle), "
+                       "total; sympy path = ridecomfort.derive.energy.derive_system(vehicle), "
                        "floats, what the numeric cross-check uses today.")
     return table
 
@@ -373,7 +373,7 @@ def _exact(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
     import sympy
 
     from lagrange import derive, linearize
-    from ridecomfort.parameters import parameters
+    from ridecomfort.derive.parameters import parameters
 
     table = Table("Exact kinematics (sin/cos of roll and pitch in every deflection): "
                   "linearize", ["DOF", "symbolic linearize (exact)",
@@ -424,8 +424,8 @@ def _condensed(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
 
     from lagrange import NUMERIC, SYMBOLIC, derive
     from ridecomfort import Vehicle
-    from ridecomfort.energy import derive_system
-    from ridecomfort.parameters import parameters
+    from ridecomfort.derive.energy import derive_system
+    from ridecomfort.derive.parameters import parameters
 
     from .vehicles import vehicle_dict
 
