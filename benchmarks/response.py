@@ -10,7 +10,7 @@ of 1, 5 and 25 ms are tried there, ``simulate`` itself uses dt).
 - ``exact``: :func:`ridecomfort.dynamics.simulate.simulate` with ``method="exact"``
   (matrix exponential with a cubic Hermite hold of the road), dt = 1 ms.
 - RK45 and DOP853: :func:`scipy.integrate.solve_ivp` on the same state
-  equations ``x' = A x + E h(t)`` (``x = [q; q' - M^-1 Bh h]``, as
+  equations ``x' = A x + E h(t)`` (``x = [q' - M^-1 Bh h; q]``, as
   ``simulate`` writes them) with the road evaluated exactly where the solver
   asks, output at the 1 kHz samples (``t_eval``), ``atol = 1e-3 rtol max|h|``
   (at least 1 mm).  The tolerance runs over half decades from 1e-4 to 1e-11
@@ -45,14 +45,15 @@ _LOOSE, _TIGHT = 8, 22
 
 
 def _state_form(s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A, E of ``x' = A x + E h`` with ``x = [q; u]``, ``u = q' - M^-1 Bh h``; M^-1 Bh."""
-    M, B, C, Kh, Bh = (np.asarray(s.matrix(k), dtype=float) for k in ("M", "B", "C", "Kh", "Bh"))
-    nd = M.shape[0]
-    Minv = np.linalg.inv(M)
-    Mbh = Minv @ Bh
-    A = np.block([[np.zeros((nd, nd)), np.eye(nd)], [-Minv @ C, -Minv @ B]])
-    E = np.vstack([Mbh, Minv @ (Kh - B @ Mbh)])
-    return A, E, Mbh
+    """A, E of ``x' = A x + E h`` with ``x = [u; q]``, ``u = q' - M^-1 Bh h``; M^-1 Bh.
+
+    The paper's eq. (3) with h' moved out of the input, as ``simulate`` uses it
+    (:meth:`ridecomfort.dynamics.statespace.StateForm.rate_free`).
+    """
+    from ridecomfort.dynamics.statespace import state_form
+
+    form = state_form(s).rate_free()
+    return form.A, form.E, form.shift[:form.n_dof]
 
 
 def _error(q, qd, ref_q, ref_qd) -> float:
@@ -68,7 +69,7 @@ class _RK:
         self.heights = _height_function(road, v, SPEED)
         self.t = t
         nd = q0.size
-        self.x0 = np.concatenate([q0, -self.Mbh @ h[:, 0]])
+        self.x0 = np.concatenate([-self.Mbh @ h[:, 0], q0])
         self.hscale = max(float(np.abs(h).max()), 1e-3)
         self.h = h
         self.nd = nd
@@ -86,8 +87,8 @@ class _RK:
                         max_step=max_step)
         if not sol.success:
             raise RuntimeError(f"{method} rtol={rtol}: {sol.message}")
-        q = sol.y[:self.nd]
-        qd = sol.y[self.nd:] + self.Mbh @ self.h
+        q = sol.y[self.nd:]
+        qd = sol.y[:self.nd] + self.Mbh @ self.h
         return q, qd, sol.nfev
 
 

@@ -13,11 +13,12 @@ __all__ = [
     "VehicleSpecError",
     "InputError",
     "FormulaError",
+    "ComputationError",
 ]
 
 
 class RideComfortError(Exception):
-    """Base class of the errors raised for bad input."""
+    """Base class of the errors ridecomfort raises (bad input, or a computation that failed)."""
 
 
 class VehicleSpecError(RideComfortError, ValueError):
@@ -44,3 +45,13 @@ class InputError(RideComfortError, ValueError):
 
 class FormulaError(InputError):
     """A formula string that the restricted grammar does not accept."""
+
+
+class ComputationError(RideComfortError, RuntimeError):
+    """A computation that failed on input that was valid: not the caller's mistake.
+
+    A singular dynamic stiffness at a frequency of a frequency response, an
+    ODE solver that stops, an integral that does not converge.  The message
+    says where and what failed (``frequency response: C - w^2 M + i w B is
+    singular at ...``).
+    """

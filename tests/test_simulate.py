@@ -12,6 +12,7 @@ from ridecomfort.cli.roadspec import parse_road
 from ridecomfort.derive.assembly import assemble
 from ridecomfort.dynamics.channels import derived_channels
 from ridecomfort.dynamics.simulate import simulate, time_grid
+from ridecomfort.dynamics.statespace import state_form
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
 from ridecomfort.road import Bump, Flat, Ramp, Road, Sine, wheel_offsets
@@ -101,7 +102,7 @@ def test_constant_input_stretches_by_doubling_equal_the_sample_by_sample_recursi
     of Phi by squaring and the equilibrium solve differ from repeated
     products by round-off only (about 1e-13 of the peak seen).
     """
-    from ridecomfort.dynamics.simulate import _exact_response, _hermite, _hold, _state_form
+    from ridecomfort.dynamics.simulate import _exact_response, _hermite, _hold
     from ridecomfort.road import wheel_inputs
 
     v = load_example("truck-8-wheel")
@@ -111,12 +112,13 @@ def test_constant_input_stretches_by_doubling_equal_the_sample_by_sample_recursi
     dt = 0.002
     t = time_grid(6.0, dt)
     h, hd = wheel_inputs(Road.on(profile), v, 10.0, t)
-    M, B, C, Kh, Bh, Minv, A, E = _state_form(s)
+    form = state_form(s).rate_free()
+    A, E, nd = form.A, form.E, form.n_dof
     rng = np.random.default_rng(3)
     x0 = np.zeros(A.shape[0]) if start == "rest" else 0.01 * rng.standard_normal(A.shape[0])
 
     def equilibrium(hc):
-        return np.concatenate([np.linalg.solve(C, Kh @ hc), -Minv @ Bh @ hc])
+        return np.concatenate([-form.shift[:nd] @ hc, np.linalg.solve(s.C, s.Kh @ hc)])
 
     x = _exact_response(A, E, h, hd, dt, x0, equilibrium)
     Phi, G = _hold(A, E, dt)
@@ -138,7 +140,7 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     """simulate's numpy-only expm (Higham 2005, Padé 13) is as accurate as scipy's."""
     from scipy.linalg import expm
 
-    from ridecomfort.dynamics.simulate import _expm, _state_form
+    from ridecomfort.dynamics.simulate import _expm
 
     # exact values: a rotation (skew matrix), a diagonal, a nilpotent Jordan block, zero
     for angle in (1e-3, 0.7, 3.0, 50.0):
@@ -160,7 +162,8 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     cases = [scale * rng.standard_normal((n, n)) / n for n in (3, 12, 40)
              for scale in (1e-4, 0.3, 5.0, 80.0, 1e3)]
     for name in example_names():
-        *_, A, E = _state_form(assemble(load_example(name)))
+        form = state_form(assemble(load_example(name))).rate_free()
+        A, E = form.A, form.E
         for dt in (1e-3, 0.05):
             zero = np.zeros((E.shape[1], A.shape[0] + E.shape[1]))
             cases.append(np.block([[A * dt, E * dt], [zero]]))
@@ -172,7 +175,8 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     Ms = np.asarray(half.M, dtype=float).copy()
     Ms[3, 3] *= 1e-4
     Ms[4, 4] *= 1e-4
-    *_, A, E = _state_form(replace(half, M=Ms))
+    form = state_form(replace(half, M=Ms)).rate_free()
+    A, E = form.A, form.E
     X = np.block([[A * 0.01, E * 0.01], [np.zeros((E.shape[1], A.shape[0] + E.shape[1]))]])
     mpmath.mp.dps = 40
     ref = np.array(mpmath.expm(mpmath.matrix(X.tolist())).tolist(), dtype=float)
@@ -286,7 +290,7 @@ def test_response_layout_and_channels():
     assert_allclose(data[names.index("body.pitch:acc")], r.qdd[2])
     assert_allclose(data[names.index("w2:tire_force")], r.channel("w2:tire_force"))
     assert_allclose(r.channel("body.z:vel"), r.qd[1])
-    with pytest.raises(KeyError, match="no channel"):
+    with pytest.raises(InputError, match="^response: no channel"):  # not a bare KeyError
         r.channel("w3:travel")
     extra = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
                      channels=["body@x=0.5:acc", "a1.z:acc"])

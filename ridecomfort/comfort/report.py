@@ -584,11 +584,10 @@ def _weighting_rate(name: str) -> float:
 
 
 def _system_rate(system) -> float:
-    M = np.asarray(system.M, dtype=float)
-    A = np.block([[np.zeros_like(M), np.eye(M.shape[0])],
-                  [-np.linalg.solve(M, np.asarray(system.C, dtype=float)),
-                   -np.linalg.solve(M, np.asarray(system.B, dtype=float))]])
-    rate = float(np.min(-np.linalg.eigvals(A).real))
+    """Slowest decay rate (1/s) of the vehicle: the smallest ``-Re`` of the poles of eq. (3)."""
+    from ..dynamics.statespace import state_form
+
+    rate = float(np.min(-state_form(system).poles.real))
     if not rate > 0:
         raise InputError("settling time: the system has an undamped or unstable mode, so a "
                          "random-road response never settles")

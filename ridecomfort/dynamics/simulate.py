@@ -1,14 +1,16 @@
 """Time response of ``M q'' + B q' + C q = Kh h + Bh h'`` to a road at constant speed.
 
 The road heights under the wheels, h(t), come from :func:`ridecomfort.road.wheel_inputs`
-(wheelbase delay of CONTRACT.md section 8).  The equations are integrated in the
-state ``x = [q; u]`` with ``u = q' - M^-1 Bh h``, which removes h' from the
-right-hand side (h need only be continuous):
+(wheelbase delay of CONTRACT.md section 8).  The equations are the paper's
+state form (eq. 3, :func:`ridecomfort.dynamics.statespace.state_form`) in
+the shifted state ``x = [u; q]``, ``u = q' - M^-1 Bh h``
+(:meth:`~ridecomfort.dynamics.statespace.StateForm.rate_free`), which removes
+h' from the right-hand side (h need only be continuous):
 
+    u' = -M^-1 B u - M^-1 C q + M^-1 (Kh - B M^-1 Bh) h
     q' = u + M^-1 Bh h
-    u' = -M^-1 C q - M^-1 B u + M^-1 (Kh - B M^-1 Bh) h
 
-that is ``x' = A x + E h``.  Methods:
+that is ``x' = A x + E h`` with ``A = -L``.  Methods:
 
 ``exact`` (default)
     Exact discretisation of this linear time-invariant system for the input
@@ -49,11 +51,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..exceptions import InputError
+from ..exceptions import ComputationError, InputError
 from ..model.validate import positive
 from ..road import Road, wheel_inputs, wheel_offsets, wheel_tracks
 from .channels import channel_matrices, derived_channels, dof_channels
 from .fit import vehicle_of
+from .statespace import state_form
 
 __all__ = ["Response", "simulate", "METHODS", "time_grid"]
 
@@ -117,8 +120,8 @@ class Response:
             series = {"": self.q, "disp": self.q, "vel": self.qd, "acc": self.qdd}.get(q)
             if series is not None:
                 return series[i]
-        raise KeyError(f"response: no channel {name!r}; it has {', '.join(self.channels)} and "
-                       f"the coordinates {', '.join(self.dof)} with :vel and :acc")
+        raise InputError(f"response: no channel {name!r}; it has {', '.join(self.channels)} and "
+                         f"the coordinates {', '.join(self.dof)} with :vel and :acc")
 
     def columns(self) -> tuple[tuple[str, ...], np.ndarray]:
         """The CSV layout: names and data shaped (n_columns, n_t).
@@ -146,24 +149,6 @@ def time_grid(duration: float, dt: float) -> np.ndarray:
         raise InputError(f"dt: duration/dt gives {n + 1} samples, more than {MAX_SAMPLES}; "
                          f"use a larger dt or a shorter duration")
     return dt * np.arange(n + 1)
-
-
-def _state_form(system):
-    M = np.asarray(system.M, dtype=float)
-    B = np.asarray(system.B, dtype=float)
-    C = np.asarray(system.C, dtype=float)
-    Kh = np.asarray(system.Kh, dtype=float)
-    Bh = np.asarray(system.Bh, dtype=float)
-    nd = M.shape[0]
-    try:
-        Minv = np.linalg.inv(M)
-    except np.linalg.LinAlgError:
-        raise InputError("simulate: the inertia matrix M is singular") from None
-    MB, MC = Minv @ B, Minv @ C
-    Mbh = Minv @ Bh
-    A = np.block([[np.zeros((nd, nd)), np.eye(nd)], [-MC, -MB]])
-    E = np.vstack([Mbh, Minv @ (Kh - B @ Mbh)])
-    return M, B, C, Kh, Bh, Minv, A, E
 
 
 #: Padé [13/13] coefficients b_0 ... b_13 and the largest 1-norm theta_13 for which
@@ -383,13 +368,17 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     vehicle = vehicle_of(system, vehicle, where="simulate")
     names = tuple(derived_channels(system, vehicle) if channels is None else channels)
     cm = channel_matrices(system, vehicle, names)
-    M, B, C, Kh, Bh, Minv, A, E = _state_form(system)
-    nd = M.shape[0]
+    form = state_form(system).rate_free()
+    A, E = form.A, form.E
+    nd = form.n_dof
+    Mbh = form.shift[:nd]               # M^-1 Bh
+    C = np.asarray(system.C, dtype=float)
+    Kh = np.asarray(system.Kh, dtype=float)
     h, hd = wheel_inputs(road, vehicle, speed, t)
 
     def equilibrium(hc: np.ndarray) -> np.ndarray:
-        """The state at rest on a road held at heights hc: q = C^-1 Kh hc, u = -M^-1 Bh hc."""
-        return np.concatenate([np.linalg.solve(C, Kh @ hc), -E[:nd] @ hc])
+        """The state at rest on a road held at heights hc: u = -M^-1 Bh hc, q = C^-1 Kh hc."""
+        return np.concatenate([-Mbh @ hc, np.linalg.solve(C, Kh @ hc)])
 
     try:
         x0 = equilibrium(h[:, 0])
@@ -412,13 +401,13 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
 
         sol = solve_ivp(rhs, (0.0, float(t[-1])), x0, method=_IVP[method], t_eval=t,
                         rtol=rtol, atol=tol, max_step=dt)
-        if not sol.success:  # pragma: no cover - tight tolerances on a stable LTI system
-            raise InputError(f"simulate: {method} failed: {sol.message}")
+        if not sol.success:
+            raise ComputationError(f"simulate: the {method} solver failed at t = "
+                                   f"{float(sol.t[-1]):.6g} s: {sol.message}")
         x = sol.y
-    q = x[:nd]
-    Mbh = E[:nd]                        # M^-1 Bh
-    qd = x[nd:] + Mbh @ h
-    qdd = A[nd:] @ x + E[nd:] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
+    q = x[nd:]
+    qd = x[:nd] + Mbh @ h
+    qdd = A[:nd] @ x + E[:nd] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
     values = cm.evaluate(q, qd, qdd, h, hd)
     return Response(t=t, q=q, qd=qd, qdd=qdd, dof=tuple(system.dof), h=h, hd=hd,
                     inputs=tuple(system.inputs), channels=cm.names, values=values,

@@ -13,6 +13,11 @@ as two separate inputs, ``Y = Gh h + Ghd h'`` with ``Gh = [M^-1 Kh; 0]`` and
 ``Ghd = [M^-1 Bh; 0]``: a profile fixes both, but a state-space user must
 supply both (``h' = v dh/ds``, CONTRACT.md section 8).
 
+This is the one state form of the package: the poles (:attr:`StateForm.poles`)
+serve the modes and the comfort report's settling time, and the time
+response uses the same equations in a shifted state without h' in the input
+(:meth:`StateForm.rate_free`, :class:`RateFreeForm`, which says why).
+
 :func:`to_statespace` gives the same system as :class:`scipy.signal.StateSpace`
 ``x' = A x + B u``, ``z = C x + D u`` with ``A = -L``, ``u = [h; h']`` and the
 outputs the caller chooses: DOF displacements (``"body.z"``), velocities
@@ -25,6 +30,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -32,7 +38,7 @@ import numpy as np
 from ..exceptions import InputError
 from ..model.system import LinearSystem
 
-__all__ = ["StateForm", "state_form", "to_statespace", "output_map"]
+__all__ = ["StateForm", "RateFreeForm", "state_form", "to_statespace", "output_map"]
 
 #: Output groups: every DOF's displacement, velocity or acceleration.
 _GROUPS = {"displacement": "", "velocity": "vel", "acceleration": "acc"}
@@ -90,6 +96,68 @@ class StateForm:
         h, hdot : ndarray, shape (n_inputs,) or (n_inputs, k), m and m/s
         """
         return self.Gh @ h + self.Ghd @ hdot - self.L @ y
+
+    @cached_property
+    def poles(self) -> np.ndarray:
+        """The eigenvalues of ``-L`` (paper eq. 3, CONTRACT.md section 7), 1/s, complex.
+
+        The poles of the system: :func:`ridecomfort.dynamics.modes.modes`
+        takes its damped modes from them (with the eigenvectors), the
+        comfort report its settling time (the slowest ``-Re``).  Shape
+        (2 n_dof,), in LAPACK's order.
+        """
+        return np.linalg.eigvals(self.A)
+
+    def rate_free(self) -> RateFreeForm:
+        """The same equations with the road rate h' moved out of the input (for simulation).
+
+        Returns
+        -------
+        RateFreeForm
+            ``x' = A x + E h`` in ``x = y - Ghd h``.
+        """
+        return RateFreeForm(A=self.A, E=self.Gh - self.L @ self.Ghd, shift=self.Ghd)
+
+
+@dataclass(frozen=True, eq=False)
+class RateFreeForm:
+    """Eq. (3) in a shifted state without h' in the input: ``x' = A x + E h``.
+
+    With ``x = y - Ghd h`` (``y = [q'; q]`` of :class:`StateForm`), the
+    input rate cancels: ``x' = y' - Ghd h' = -L y + Gh h = -L x + (Gh - L Ghd) h``,
+    so
+
+        A = -L,    E = Gh - L Ghd = [M^-1 (Kh - B M^-1 Bh); M^-1 Bh],
+        x = [q' - M^-1 Bh h; q].
+
+    The matrix is the paper's own (same poles); only the state is shifted.
+    Why a time response wants this form: the road enters through its
+    height alone, so h(t) need only be continuous (a measured profile
+    interpolated linearly has a slope that jumps, which in eq. (3) is a
+    jump of the forcing ``Ghd h'``), the exact discretisation of
+    :mod:`ridecomfort.dynamics.simulate` holds one polynomial of h between
+    samples instead of h and a separate h', and a Runge-Kutta solver sees a
+    continuous right-hand side.  Back: ``y = x + Ghd h``, and
+    ``q'' = A[:n] x + E[:n] h + M^-1 Bh h'`` (the upper half of ``x'`` plus
+    the shift's rate).
+
+    Attributes
+    ----------
+    A : ndarray, shape (2 n_dof, 2 n_dof), 1/s and 1/s²
+        ``-L``.
+    E : ndarray, shape (2 n_dof, n_inputs)
+        ``Gh - L Ghd``.
+    shift : ndarray, shape (2 n_dof, n_inputs), 1/s
+        ``Ghd = [M^-1 Bh; 0]``: ``x = y - shift h``.
+    """
+
+    A: np.ndarray
+    E: np.ndarray
+    shift: np.ndarray
+
+    @property
+    def n_dof(self) -> int:
+        return self.A.shape[0] // 2
 
 
 def _numeric(system: LinearSystem) -> LinearSystem:
