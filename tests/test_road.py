@@ -430,3 +430,39 @@ def test_grid_is_height_and_slope_at_the_grid_points_bit_for_bit():
         s = start + step * np.arange(count)
         h, dh = prof.grid(start, step, count)
         assert np.array_equal(h, prof.height(s)) and np.array_equal(dh, prof.slope(s))
+
+
+def test_unbounded_iso8608_spectrum_is_the_class_psd_everywhere():
+    from ridecomfort.road import Iso8608Spectrum, iso8608_psd, isotropic_coherence
+
+    spec = Iso8608Spectrum.unbounded("c", tracks="isotropic", track_width=1.2)
+    n = np.array([1e-4, 0.011, 0.1, 2.83, 50.0])
+    assert_allclose(spec.psd(n), iso8608_psd(n, "C"), rtol=1e-15)
+    assert_allclose(spec.coherence(n), isotropic_coherence(n, 1.2), rtol=1e-15)
+    assert (spec.road_class, spec.n_min, spec.n_max, spec.lines) == ("C", 0.0, math.inf, 0)
+    assert spec.rms() == math.inf
+    # a generated road's spectrum is the same inside its band
+    road = iso8608("C", track_width=1.2).spectrum
+    inside = n[(n >= road.n_min) & (n <= road.n_max)]
+    assert_allclose(road.psd(inside), spec.psd(inside), rtol=1e-15)
+    for kwargs, match in [({"road_class": "Z"}, "iso8608 class"),
+                          ({"road_class": "A", "tracks": "same"}, "iso8608 tracks"),
+                          ({"road_class": "A", "track_width": 0.0}, "iso8608 track_width"),
+                          ({"road_class": "A", "track_width": "wide"}, "must be a number")]:
+        with pytest.raises(InputError, match=match):
+            Iso8608Spectrum.unbounded(**kwargs)
+
+
+def test_track_width_of_a_vehicle():
+    from ridecomfort.examples import load_example
+    from ridecomfort.road import DEFAULT_TRACK_WIDTH, track_width
+
+    car = load_example("car")
+    assert track_width(car) == pytest.approx(car.axles[0].half_track + car.axles[1].half_track,
+                                             rel=1e-15)
+    assert track_width(load_example("half-car")) == DEFAULT_TRACK_WIDTH == 1.5
+
+
+def test_iso8608_numbers_are_checked_as_numbers():
+    with pytest.raises(InputError, match="iso8608 n_min: must be a number"):
+        iso8608("A", n_min="low")

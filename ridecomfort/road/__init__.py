@@ -13,7 +13,9 @@ vehicle at a speed (CONTRACT.md section 8: the wheelbase delay).
 """
 
 from .iso8608 import (
+    ISO8608_BAND,
     ISO8608_CLASSES,
+    ISO8608_LINES,
     ISO8608_N0,
     TRACK_MODES,
     Harmonic,
@@ -24,13 +26,24 @@ from .iso8608 import (
 )
 from .measured import Measured, read_profile_csv
 from .profiles import Bump, Flat, Pothole, Profile, Ramp, Sine, SumProfile
-from .tracks import TRACKS, Road, wheel_inputs, wheel_offsets, wheel_tracks
+from .tracks import (
+    DEFAULT_TRACK_WIDTH,
+    TRACKS,
+    Road,
+    track_width,
+    wheel_inputs,
+    wheel_offsets,
+    wheel_tracks,
+)
 
 __all__ = [
+    "DEFAULT_TRACK_WIDTH",
     "Bump",
     "Flat",
     "Harmonic",
+    "ISO8608_BAND",
     "ISO8608_CLASSES",
+    "ISO8608_LINES",
     "ISO8608_N0",
     "Iso8608Spectrum",
     "Measured",
@@ -46,6 +59,7 @@ __all__ = [
     "iso8608_psd",
     "isotropic_coherence",
     "read_profile_csv",
+    "track_width",
     "wheel_inputs",
     "wheel_offsets",
     "wheel_tracks",

@@ -41,11 +41,13 @@ from functools import cached_property
 import numpy as np
 
 from ..exceptions import InputError
+from ..model.validate import finite
 from .profiles import Flat, Profile, _asarray
-from .tracks import TRACKS, Road
+from .tracks import DEFAULT_TRACK_WIDTH, TRACKS, Road
 
-__all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_CLASSES", "ISO8608_N0", "TRACK_MODES",
-           "iso8608_psd", "isotropic_coherence", "iso8608"]
+__all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_BAND", "ISO8608_CLASSES", "ISO8608_LINES",
+           "ISO8608_N0", "TRACK_MODES", "iso8608_psd",
+           "isotropic_coherence", "iso8608"]
 
 #: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m),
 #: at n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
@@ -57,6 +59,10 @@ ISO8608_CLASSES: Mapping[str, float] = {
 ISO8608_N0 = 0.1
 #: How the two tracks of a random road relate.
 TRACK_MODES = ("identical", "independent", "isotropic")
+#: Default band of a generated road, cycles/m: wavelengths of 91 m to 0.35 m.
+ISO8608_BAND = (0.011, 2.83)
+#: Default number of harmonic lines per track of a generated road.
+ISO8608_LINES = 2000
 
 _CHUNK = 250_000  # elements of one (points x lines) block in Harmonic: stays in cache
 
@@ -160,6 +166,17 @@ def _road_class(road_class: str) -> str:
     return c
 
 
+def _tracks(tracks: str, track_width: float) -> tuple[str, float]:
+    """The left/right relation and the track width B, checked (iso8608 messages)."""
+    if tracks not in TRACK_MODES:
+        raise InputError(f"iso8608 tracks: expected one of {', '.join(TRACK_MODES)}, "
+                         f"got {tracks!r}")
+    width = finite("iso8608 track_width:", track_width, unit="m")
+    if not width > 0:
+        raise InputError(f"iso8608 track_width: must be > 0, got {track_width!r}")
+    return tracks, width
+
+
 def iso8608_psd(n, road_class: str) -> np.ndarray:
     """One-sided displacement PSD of an ISO 8608 class, ``Gd(n) = Gd(n0) (n/n0)**-2``.
 
@@ -210,15 +227,17 @@ def isotropic_coherence(n, track_width: float) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Iso8608Spectrum:
-    """The spectrum an :func:`iso8608` road was generated from.
+    """The spectrum an :func:`iso8608` road was generated from, or an ISO 8608 class alone.
 
     Attributes
     ----------
     road_class : str
         ``"A"`` ... ``"H"``.
     n_min, n_max : float, cycles/m
-        Band of the harmonic lines.
+        Band of the harmonic lines; ``0`` and ``inf`` for the unbounded
+        spectrum of :meth:`unbounded`.
     lines : int
+        Harmonic lines per track of the generated road (0: not generated).
     tracks : {"identical", "independent", "isotropic"}
     track_width : float, m
         B of the isotropic coherence.
@@ -231,13 +250,31 @@ class Iso8608Spectrum:
     tracks: str
     track_width: float
 
+    @classmethod
+    def unbounded(cls, road_class: str, *, tracks: str = "isotropic",
+                  track_width: float = DEFAULT_TRACK_WIDTH) -> Iso8608Spectrum:
+        """The class's ``Gd(n)`` at every n > 0 (no band), with the left/right coherence.
+
+        The spectrum of the standard itself rather than of a generated road:
+        :func:`ridecomfort.dynamics.frequency.iso8608_response` integrates it
+        over the band the caller asks for.
+
+        Raises
+        ------
+        InputError
+            An unknown class or track relation, a track width that is not a
+            finite number > 0 m.
+        """
+        tracks, width = _tracks(tracks, track_width)
+        return cls(_road_class(road_class), 0.0, math.inf, 0, tracks, width)
+
     @property
     def gd0(self) -> float:
         """Gd(n0), m³."""
         return ISO8608_CLASSES[self.road_class]
 
     def psd(self, n) -> np.ndarray:
-        """Gd(n) of each track inside [n_min, n_max], 0 outside, m³."""
+        """Gd(n) of each track inside [n_min, n_max], 0 outside, m³ (inf at n = 0)."""
         n = _asarray(n)
         inside = (n >= self.n_min) & (n <= self.n_max)
         g = iso8608_psd(np.where(inside, n, 1.0), self.road_class)
@@ -257,13 +294,19 @@ class Iso8608Spectrum:
         return self.coherence(n) * self.psd(n)
 
     def rms(self) -> float:
-        """R.m.s. height of a track over the band, ``sqrt(Gd(n0) n0² (1/n_min - 1/n_max))``, m."""
+        """R.m.s. height of a track over the band, ``sqrt(Gd(n0) n0² (1/n_min - 1/n_max))``, m.
+
+        ``inf`` for an unbounded spectrum (``n_min = 0``).
+        """
+        if self.n_min <= 0:
+            return math.inf
         return math.sqrt(self.gd0 * ISO8608_N0**2 * (1.0 / self.n_min - 1.0 / self.n_max))
 
 
 def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
-            track_width: float = 1.5, n_min: float = 0.011, n_max: float = 2.83,
-            lines: int = 2000, track: str = "both") -> Road:
+            track_width: float = DEFAULT_TRACK_WIDTH, n_min: float = ISO8608_BAND[0],
+            n_max: float = ISO8608_BAND[1], lines: int = ISO8608_LINES,
+            track: str = "both") -> Road:
     """A random road of ISO 8608 class `road_class` by harmonic superposition.
 
     Parameters
@@ -275,12 +318,14 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
     tracks : {"isotropic", "identical", "independent"}, optional
         How the left and right tracks relate (module docstring).
     track_width : float, m, optional
-        B, the distance between the tracks, for ``"isotropic"`` (default 1.5).
+        B, the distance between the tracks, for ``"isotropic"`` (default
+        :data:`DEFAULT_TRACK_WIDTH`, 1.5 m; a vehicle's own is
+        :func:`ridecomfort.road.track_width`).
     n_min, n_max : float, cycles/m, optional
-        Band of the lines (default 0.011 to 2.83 cycles/m, wavelengths of
-        91 m to 0.35 m).
+        Band of the lines (default :data:`ISO8608_BAND`, 0.011 to 2.83
+        cycles/m, wavelengths of 91 m to 0.35 m).
     lines : int, optional
-        Number of harmonic lines N per track (default 2000); the profile
+        Number of harmonic lines N per track (default :data:`ISO8608_LINES`, 2000); the profile
         repeats every ``N/(n_max - n_min)`` m.
     track : {"both", "left", "right"}, optional
         Put the random profile on both tracks (related by `tracks`) or on
@@ -292,21 +337,18 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
         With ``spectrum`` set to its :class:`Iso8608Spectrum`.
     """
     c = _road_class(road_class)
-    if tracks not in TRACK_MODES:
-        raise InputError(f"iso8608 tracks: expected one of {', '.join(TRACK_MODES)}, "
-                         f"got {tracks!r}")
+    tracks, track_width = _tracks(tracks, track_width)
     if track not in TRACKS:
         raise InputError(f"iso8608 track: expected one of {', '.join(TRACKS)}, got {track!r}")
-    n_min, n_max, track_width = float(n_min), float(n_max), float(track_width)
-    if not (math.isfinite(n_min) and n_min > 0):
+    n_min = finite("iso8608 n_min:", n_min, unit="cycles/m")
+    n_max = finite("iso8608 n_max:", n_max, unit="cycles/m")
+    if not n_min > 0:
         raise InputError(f"iso8608 n_min: must be > 0, got {n_min!r}")
-    if not (math.isfinite(n_max) and n_max > n_min):
+    if not n_max > n_min:
         raise InputError(f"iso8608 n_max: must be > n_min = {n_min!r}, got {n_max!r}")
     if isinstance(lines, bool) or not isinstance(lines, int | np.integer) or lines < 1:
         raise InputError(f"iso8608 lines: must be a whole number >= 1, got {lines!r}")
-    if not (math.isfinite(track_width) and track_width > 0):
-        raise InputError(f"iso8608 track_width: must be > 0, got {track_width!r}")
-    spec = Iso8608Spectrum(c, float(n_min), float(n_max), int(lines), tracks, float(track_width))
+    spec = Iso8608Spectrum(c, n_min, n_max, int(lines), tracks, track_width)
     dn = (spec.n_max - spec.n_min) / spec.lines
     n = spec.n_min + (np.arange(spec.lines) + 0.5) * dn
     amp = np.sqrt(2.0 * iso8608_psd(n, c) * dn)

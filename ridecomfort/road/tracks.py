@@ -21,11 +21,16 @@ from .profiles import Flat, Profile, _asarray
 if TYPE_CHECKING:
     from .iso8608 import Iso8608Spectrum
 
-__all__ = ["Road", "TRACKS", "wheel_offsets", "wheel_tracks", "wheel_inputs"]
+__all__ = ["Road", "TRACKS", "DEFAULT_TRACK_WIDTH", "track_width", "wheel_offsets",
+           "wheel_tracks", "wheel_inputs"]
 
 # -- the road ------------------------------------------------------------------
 
+#: Where a profile lies: under both tracks, or under one (the other flat).
 TRACKS = ("both", "left", "right")
+#: Distance between the two wheel tracks, m, where no vehicle gives one (the
+#: isotropic coherence of :mod:`ridecomfort.road.iso8608` needs it).
+DEFAULT_TRACK_WIDTH = 1.5
 
 
 @dataclass(frozen=True)
@@ -104,11 +109,23 @@ class _Mean(Profile):
 
 # -- wheels --------------------------------------------------------------------
 
+def track_width(vehicle) -> float:
+    """The distance between a vehicle's wheel tracks: twice the mean half track of its axles, m.
+
+    :data:`DEFAULT_TRACK_WIDTH` for the plane model, which has no half
+    tracks (there the width only sets the coherence of the two tracks whose
+    mean its wheels see).  The default B of an isotropic ISO 8608 road for
+    this vehicle.
+    """
+    halves = [a.half_track for a in vehicle.axles if a.half_track is not None]
+    return 2.0 * float(np.mean(halves)) if halves else DEFAULT_TRACK_WIDTH
+
+
 def wheel_offsets(vehicle) -> np.ndarray:
     """Distance of each road input behind the front axle, ``x_f - x_j``, m.
 
     Shape (n_inputs,), in the vehicle's input order (``h1L``, ``h1R``, ...):
-    the wheel sees ``s = v t - offset`` (SPEC.md section 8), so its input is
+    the wheel sees ``s = v t - offset`` (CONTRACT.md section 8), so its input is
     the front input delayed by ``offset / v``.
     """
     xf = max(a.x for a in vehicle.axles)
@@ -124,7 +141,7 @@ def wheel_inputs(road: Road, vehicle, speed: float, t) -> tuple[np.ndarray, np.n
     """Road height and its rate under every wheel.
 
     ``h_j(t) = road_j(v t - (x_f - x_j))``, ``h'_j(t) = v road_j'(v t - (x_f - x_j))``
-    (SPEC.md section 8), left wheels on the left track, right wheels on the
+    (CONTRACT.md section 8), left wheels on the left track, right wheels on the
     right, plane-model wheels on the mean of the two.
 
     Parameters
