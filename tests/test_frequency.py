@@ -454,3 +454,54 @@ def test_frequencies_that_are_not_numbers():
     with pytest.raises(InputError, match="frequencies: expected a 1-D array of frequencies "
                        "in Hz, got str 'fast'"):
         frequency_response(quarter_car(), "fast")
+
+
+@pytest.mark.parametrize("track", ["both", "left", "right"])
+def test_spectral_factor_squares_to_the_track_spectral_matrix(track):
+    from ridecomfort.dynamics.frequency import spectral_factor
+
+    G = np.array([0.0, 1e-6, 3.0, 2.5e-3])
+    rho = np.array([1.0, -0.3, 0.0, 0.999])
+    F = spectral_factor(G, rho, track=track)
+    S = np.einsum("fij,fkj->fik", F, F)
+    ref = np.zeros((4, 2, 2))
+    if track == "both":
+        ref[:, 0, 0] = ref[:, 1, 1] = G
+        ref[:, 0, 1] = ref[:, 1, 0] = rho * G
+    else:
+        k = 0 if track == "left" else 1
+        ref[:, k, k] = G
+    assert_allclose(S, ref, rtol=1e-14, atol=1e-16 * G.max())
+    assert not np.triu(F, 1).any()  # lower triangular (Cholesky)
+    with pytest.raises(InputError, match="track: expected one of both, left, right"):
+        spectral_factor(G, rho, track="middle")
+
+
+def test_road_psd_response_on_one_track_is_the_single_track_psd():
+    """A profile on the left track only: S_y = |H_left|^2 G, as response_psd of one track."""
+    from ridecomfort.road import iso8608
+
+    v = symmetric_spatial_car()
+    s = assemble(v)
+    spec = iso8608("C", seed=0, track="left").spectrum
+    f = np.linspace(0.5, 30.0, 50)
+    one = road_psd_response(s, f, vehicle=v, speed=15.0, spectrum=spec, track="left")
+    tr = road_frequency_response(s, f, vehicle=v, speed=15.0, tracks="left")
+    ref = response_psd(tr, spec.psd(f / 15.0) / 15.0)
+    assert_allclose(one.psd, ref.psd, rtol=1e-12, atol=1e-14 * ref.psd.max())
+    assert not one.road_psd[:, 1].any() and one.road_psd[:, 0, 0].all()
+
+
+def test_a_singular_frequency_response_is_a_computation_error_not_bad_input():
+    """A free mass (no spring) at 0 Hz: the solver fails, which the caller did not cause."""
+    from ridecomfort.exceptions import ComputationError
+    from ridecomfort.model.system import LinearSystem
+
+    free = LinearSystem(M=np.eye(1), B=np.zeros((1, 1)), C=np.zeros((1, 1)),
+                        Kh=np.zeros((1, 1)), Bh=np.ones((1, 1)), dof=("body.z",),
+                        inputs=("h1",), n=0, p=1, m=0)
+    with pytest.raises(ComputationError, match=r"^frequency response: C - w\^2 M \+ i w B is "
+                       r"singular at f = 0 Hz"):
+        frequency_response(free, [0.0, 1.0])
+    assert not isinstance(ComputationError("x"), InputError)
+    assert frequency_response(free, [1.0]).H.shape == (1, 1, 1)

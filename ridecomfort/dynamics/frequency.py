@@ -33,12 +33,13 @@ tracks.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..exceptions import InputError
+from ..exceptions import ComputationError, InputError
 from ..model.system import LinearSystem
 from ..model.validate import positive
 from ..model.vehicle import Vehicle
@@ -55,6 +56,7 @@ __all__ = [
     "road_psd_response",
     "iso8608_response",
     "frequency_grid",
+    "spectral_factor",
     "TRACK_MODES",
 ]
 
@@ -199,6 +201,15 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
     FrequencyResponse
         ``H`` shape (n_freq, n_outputs, n_inputs), inputs the road inputs.
 
+    Raises
+    ------
+    InputError
+        Frequencies that are not finite and >= 0 Hz; an unknown output.
+    ComputationError
+        ``C - w^2 M + i w B`` singular at one of the frequencies (an
+        undamped natural frequency hit exactly, a free rigid-body mode at
+        0 Hz): the message names the first such frequency.
+
     Notes
     -----
     ``H(w) = (C - w^2 M + i w B)^-1 (Kh + i w Bh)``, one batched
@@ -216,9 +227,11 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
     try:
         Hq = np.linalg.solve(dyn, rhs)
     except np.linalg.LinAlgError:
-        raise InputError("frequency response: C - w^2 M + i w B is singular at one of the "
-                         "frequencies (an undamped natural frequency, or a free rigid-body "
-                         "mode at 0 Hz)") from None
+        bad = next((float(fk) for fk, d in zip(f, dyn, strict=True)
+                    if np.linalg.matrix_rank(d) < d.shape[0]), math.nan)
+        raise ComputationError(f"frequency response: C - w^2 M + i w B is singular at "
+                               f"f = {bad:g} Hz (an undamped natural frequency, or a free "
+                               f"rigid-body mode at 0 Hz)") from None
     out = output_map(system, outputs, vehicle=vehicle)
     Cy = out.Cq[None] + iw * out.Cv[None] + (iw**2) * out.Ca[None]
     H = Cy @ Hq + out.Dh[None] + iw * out.Dhd[None]
@@ -370,33 +383,54 @@ def _psd_result(track_response: FrequencyResponse, psd: np.ndarray,
                        road_psd=S, units=track_response.units)
 
 
-@dataclass(frozen=True)
-class _Iso8608:
-    """Gd(n) of an ISO 8608 class (unbounded band) and a left/right coherence."""
+def spectral_factor(psd: Any, coherence: Any, *, track: str = "both") -> np.ndarray:
+    """The square root F of the temporal spectral matrix of the two tracks: ``F F^T = S_r``.
 
-    road_class: str
-    tracks: str
-    track_width: float
+    ``S_r(f) = G(f) [[1, rho], [rho, 1]]`` (G the PSD of each track, rho the
+    real left/right coherence) has the Cholesky factor
 
-    def psd(self, n):
-        from ..road import iso8608_psd
+        F = sqrt(G) [[1, 0], [rho, sqrt(1 - rho^2)]],
 
-        return iso8608_psd(n, self.road_class)
+    so a response PSD ``diag(H S_r H^H)`` is the sum of squares
+    ``sum_j |(H F)_j|^2``: a response that cancels between the tracks (roll
+    on identical tracks) then cancels in amplitude, not in a difference of
+    squares.  With the road on one track only (the other flat) F has the one
+    entry ``sqrt(G)`` on that track.
 
-    def coherence(self, n):
-        from ..road import isotropic_coherence
+    Parameters
+    ----------
+    psd : array_like, shape (n_freq,), m²/Hz
+        G >= 0 (negative round-off is clipped).
+    coherence : array_like, shape (n_freq,)
+        rho in [-1, 1]; not used for one track.
+    track : {"both", "left", "right"}
+        Which tracks carry the road (:data:`ridecomfort.road.TRACKS`).
 
-        n = np.asarray(n, dtype=float)
-        if self.tracks == "identical":
-            return np.ones_like(n)
-        if self.tracks == "independent":
-            return np.zeros_like(n)
-        return isotropic_coherence(n, self.track_width)
+    Returns
+    -------
+    ndarray, shape (n_freq, 2, 2), m/Hz^(1/2)
+        Rows: left, right track; columns: independent unit processes.
+    """
+    from ..road import TRACKS
+
+    if track not in TRACKS:
+        raise InputError(f"track: expected one of {', '.join(TRACKS)}, got {track!r}")
+    root = np.sqrt(np.clip(np.asarray(psd, dtype=float), 0.0, None))
+    F = np.zeros(root.shape + (2, 2))
+    if track == "both":
+        rho = np.asarray(coherence, dtype=float)
+        F[..., 0, 0] = root
+        F[..., 1, 0] = rho * root
+        F[..., 1, 1] = np.sqrt(np.clip(1.0 - rho**2, 0.0, None)) * root
+    else:
+        k = 0 if track == "left" else 1
+        F[..., k, k] = root
+    return F
 
 
 def road_psd_response(system: LinearSystem, freqs_hz: Any, *, speed: float, spectrum: Any,
-                      vehicle: Vehicle | None = None,
-                      outputs: Any = "displacement") -> ResponsePSD:
+                      vehicle: Vehicle | None = None, outputs: Any = "displacement",
+                      track: str = "both") -> ResponsePSD:
     """Response PSD and r.m.s. to a random road given by its spatial spectrum.
 
     Parameters
@@ -416,12 +450,17 @@ def road_psd_response(system: LinearSystem, freqs_hz: Any, *, speed: float, spec
         Default: ``system.vehicle``, the description the system was built
         from (as :func:`road_frequency_response`).
     outputs : as :func:`frequency_response`
+    track : {"both", "left", "right"}, optional
+        Which tracks carry the random profile: both (default, related by
+        the coherence) or one, the other flat (as ``iso8608(track=...)``).
 
     Returns
     -------
     ResponsePSD
         With the temporal spectral matrix ``[[G, rho G], [rho G, G]]``,
-        ``G(f) = Gd(f / v) / v`` (ISO 8608:2016, Annex C: n = f / v).
+        ``G(f) = Gd(f / v) / v`` (ISO 8608:2016, Annex C: n = f / v), or
+        ``G`` on the one track; the PSD is ``sum_j |(H P F)_j|^2`` with F
+        of :func:`spectral_factor`.
 
     Raises
     ------
@@ -443,17 +482,14 @@ def road_psd_response(system: LinearSystem, freqs_hz: Any, *, speed: float, spec
         raise InputError("spectrum: psd(n) must be finite and >= 0 in the band")
     if not np.isfinite(rho).all() or (np.abs(rho) > 1 + 1e-12).any():
         raise InputError("spectrum: coherence(n) must lie in [-1, 1] in the band")
-    S = np.empty((len(f), 2, 2))
-    S[:, 0, 0] = S[:, 1, 1] = G
-    S[:, 0, 1] = S[:, 1, 0] = rho * G
-    # S = F F^T with F = sqrt(G) [[1, 0], [rho, sqrt(1 - rho^2)]]: the PSD as a sum of
-    # squares |H F|^2, so that a response that cancels between the tracks (roll on
-    # identical tracks) cancels in amplitude, not in a difference of squares
-    root = np.sqrt(G)
-    F = np.zeros((len(f), 2, 2))
-    F[:, 0, 0] = root
-    F[:, 1, 0] = rho * root
-    F[:, 1, 1] = np.sqrt(np.clip(1.0 - rho**2, 0.0, None)) * root
+    F = spectral_factor(G, rho, track=track)
+    S = np.zeros((len(f), 2, 2))
+    if track == "both":
+        S[:, 0, 0] = S[:, 1, 1] = G
+        S[:, 0, 1] = S[:, 1, 0] = rho * G
+    else:
+        k = 0 if track == "left" else 1
+        S[:, k, k] = G
     tr = road_frequency_response(system, f, speed=v, vehicle=vehicle, outputs=outputs,
                                  tracks="separate")
     return _psd_result(tr, np.abs(tr.H @ F) ** 2 @ np.ones(2), S)
@@ -482,9 +518,9 @@ def iso8608_response(system: LinearSystem, freqs_hz: Any, *, speed: float, road_
         The left/right relation of :mod:`ridecomfort.road`: coherence
         ``rho(n) = 2 pi n B K1(2 pi n B)`` (isotropic surface), 1, or 0.
     track_width : float, m, optional
-        B for ``"isotropic"``; default twice the mean half track of the
-        axles (1.5 m for the plane model, where it only scales the mean
-        of the two tracks).
+        B for ``"isotropic"``; default :func:`ridecomfort.road.track_width`
+        of the vehicle, twice the mean half track of the axles (1.5 m for
+        the plane model, where it only scales the mean of the two tracks).
     outputs : as :func:`frequency_response`
 
     Returns
@@ -497,21 +533,13 @@ def iso8608_response(system: LinearSystem, freqs_hz: Any, *, speed: float, road_
         As :func:`road_psd_response`; also an unknown class or tracks, a
         track width that is not a finite number > 0 m.
     """
-    from ..road import TRACK_MODES as ROAD_TRACKS
-    from ..road import iso8608_psd
+    from ..road import Iso8608Spectrum
+    from ..road import track_width as vehicle_track_width
 
     _road_frequencies(freqs_hz)
     vehicle = vehicle_of(system, vehicle, where="iso8608_response")
-
-    iso8608_psd(1.0, road_class)  # validates the class
-    c = str(road_class).strip().upper()
-    if tracks not in ROAD_TRACKS:
-        raise InputError(f"tracks: expected one of {', '.join(ROAD_TRACKS)}, got {tracks!r}")
     if track_width is None:
-        halves = [a.half_track for a in vehicle.axles if a.half_track is not None]
-        track_width = 2.0 * float(np.mean(halves)) if halves else 1.5
-    if not (np.isfinite(track_width) and track_width > 0):
-        raise InputError(f"track_width: must be > 0 m, got {track_width!r}")
-    spectrum = _Iso8608(c, tracks, float(track_width))
+        track_width = vehicle_track_width(vehicle)
+    spectrum = Iso8608Spectrum.unbounded(road_class, tracks=tracks, track_width=track_width)
     return road_psd_response(system, freqs_hz, speed=speed, spectrum=spectrum, vehicle=vehicle,
                              outputs=outputs)
