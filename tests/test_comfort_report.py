@@ -420,3 +420,24 @@ def test_a_vehicle_that_does_not_fit_the_system_is_refused():
                            r"h2R; 8 DOF\) does not fit the vehicle \(inputs h1, h2; "):
             comfort_report(system, road, vehicle=half, speed=20.0, method=method,
                            duration=1.0)
+
+
+def test_a_statistical_error_that_cannot_be_estimated_is_a_warning(car):
+    """The time method still reports a_w; the Gaussian error it could not get is nan, warned."""
+    vehicle, system = car
+
+    class NotAPsd:
+        n_min, n_max = 0.01, 2.0
+
+        def psd(self, n):
+            return -np.ones_like(n)
+
+        def coherence(self, n):
+            return np.zeros_like(n)
+
+    road = dataclasses.replace(parse_road("sine:amplitude=0.01,wavelength=4"), spectrum=NotAPsd())
+    with pytest.warns(RuntimeWarning, match="statistical error of a_w and VDV could not be "
+                      "estimated .*spectrum: psd"):
+        rep = time_comfort(system, road, vehicle=vehicle, speed=16.0, duration=2.0)
+    z = rep.points[0].axis("z")
+    assert math.isnan(z.a_w_rel_std) and z.a_w > 0

@@ -91,13 +91,14 @@ from __future__ import annotations
 
 import math
 import re
+import warnings
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..dynamics.fit import vehicle_of
-from ..exceptions import InputError
+from ..exceptions import ComputationError, InputError, RideComfortError
 from ..model.validate import finite, positive
 from .metrics import (
     COMFORT_FACTORS,
@@ -649,33 +650,26 @@ def _flat(profile) -> bool:
     return isinstance(profile, Flat)
 
 
-def _spectral_factor(road, f: np.ndarray, speed: float) -> np.ndarray:
-    """F(f), shape (n_freq, 2, 2), with F F^T the temporal spectral matrix of the tracks."""
-    spec = road.spectrum
-    n = f / speed
-    G = np.asarray(spec.psd(n), dtype=float).reshape(f.shape) / speed
-    root = np.sqrt(np.clip(G, 0.0, None))
-    F = np.zeros((f.size, 2, 2))
+def _spectrum_track(road) -> str | None:
+    """Which tracks of a random road carry its spectrum: "both", "left", "right" or None."""
     left, right = not _flat(road.left), not _flat(road.right)
-    if left and right:
-        rho = np.asarray(spec.coherence(n), dtype=float).reshape(f.shape)
-        F[:, 0, 0] = root
-        F[:, 1, 0] = rho * root
-        F[:, 1, 1] = np.sqrt(np.clip(1.0 - rho**2, 0.0, None)) * root
-    elif left:
-        F[:, 0, 0] = root
-    elif right:
-        F[:, 1, 0] = root
-    return F
+    return {(True, True): "both", (True, False): "left", (False, True): "right"}.get(
+        (left, right))
 
 
 def _weighted_psd(system, vehicle, road, f, speed, channels, names) -> np.ndarray:
-    """``|W|^2 S_y`` at f for every channel, shape (n_freq, n_channels)."""
-    from ..dynamics.frequency import road_frequency_response
+    """``|W|^2 S_y`` at f for every channel, shape (n_freq, n_channels).
 
-    tr = road_frequency_response(system, f, speed=speed, vehicle=vehicle, outputs=list(channels),
-                                 tracks="separate")
-    S = np.sum(np.abs(tr.H @ _spectral_factor(road, f, speed)) ** 2, axis=2)
+    ``S_y`` from :func:`ridecomfort.dynamics.frequency.road_psd_response`
+    (the road's spectrum on the tracks that carry it, its spectral factor).
+    """
+    from ..dynamics.frequency import road_psd_response
+
+    track = _spectrum_track(road)
+    if track is None:
+        return np.zeros((f.size, len(channels)))
+    S = road_psd_response(system, f, speed=speed, spectrum=road.spectrum, vehicle=vehicle,
+                          outputs=list(channels), track=track).psd
     W2 = np.empty_like(S)
     for k, ch in enumerate(channels):
         W2[:, k] = np.abs(weighting(names[ch], f)) ** 2
@@ -817,7 +811,7 @@ def frequency_comfort(system, road, *, vehicle=None, speed: float, duration: flo
             if change < rtol:
                 break
         if 2 * ppd > max_points_per_decade:
-            raise InputError(f"frequency method: the a_w integral did not converge to "
+            raise ComputationError(f"frequency method: the a_w integral did not converge to "
                              f"rtol={rtol:g} with {ppd} points per decade (last change "
                              f"{change:.3g})")
         prev, ppd = ms, 2 * ppd
@@ -949,11 +943,14 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         try:
             ref = frequency_comfort(system, road, vehicle=vehicle, speed=v, duration=T,
                                     points=pts, band=(1e-3, 0.5 * fs))
+        except RideComfortError as exc:
+            warnings.warn(f"time comfort: the statistical error of a_w and VDV could not be "
+                          f"estimated from the road's spectrum ({exc}); it is nan",
+                          RuntimeWarning, stacklevel=2)
+        else:
             for k, ch in enumerate(channels):
                 errors[ch] = _errors(float(effective_bandwidth(ref.freqs_hz,
                                                                ref.weighted_psd[:, k])), T)
-        except InputError:
-            pass
     values = {}
     for k, ch in enumerate(channels):
         x = weighted[k]
