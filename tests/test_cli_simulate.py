@@ -153,3 +153,22 @@ def test_help_lists_roads_channels_and_examples(run):
     for piece in ("iso8608:class", "csv:file", "body@x=X[,y=Y]", "<wheel>:tire_force",
                   "ridecomfort simulate --example car --road bump:"):
         assert piece in text
+
+
+def test_iso8608_road_gets_the_vehicles_track_width_as_in_the_api(run, tmp_path):
+    """Without track_width= the road's isotropic tracks are the vehicle's mean track apart,
+    as for ``comfort`` and ``frf`` (:func:`ridecomfort.road.track_width`)."""
+    from ridecomfort.road import iso8608, track_width
+
+    path = tmp_path / "iso.csv"
+    code, _, err = run("--example", "car", "--road", "iso8608:class=C,seed=4", "--speed", "20",
+                       "--duration", "0.5", "--output", str(path))
+    assert code == 0, err
+    names, data = _read_csv(path)
+    v = load_example("car")
+    roll = data[:, names.index("body.roll")]
+    for width, same in ((track_width(v), True), (2 * v.axles[0].half_track, False)):
+        ref = simulate(assemble(v), iso8608("C", seed=4, track_width=width), vehicle=v,
+                       speed=20.0, duration=0.5)
+        close = np.allclose(roll, ref.q[2], rtol=1e-8, atol=1e-9 * np.abs(ref.q[2]).max())
+        assert close == same, width

@@ -162,3 +162,39 @@ def test_singular_mass_matrix():
                        inputs=s.inputs, n=0, p=1, m=1)
     with pytest.raises(InputError, match="invertible"):
         state_form(bad)
+
+
+@given(random_systems(), st.integers(0, 2**32 - 1))
+def test_rate_free_form_is_eq3_shifted_by_Ghd_h(s, seed):
+    """x = y - Ghd h: the same motion with h' gone from the input, A = -L itself.
+
+    For any state y and any h, h': y' of eq. (3) equals x' + Ghd h' with
+    x' = A x + E h; the poles are those of eq. (3).
+    """
+    rng = np.random.default_rng(seed)
+    sf = state_form(s)
+    form = sf.rate_free()
+    assert np.array_equal(form.A, sf.A) and np.array_equal(form.shift, sf.Ghd)
+    y = rng.normal(size=2 * s.n_dof)
+    h, hd = rng.normal(size=len(s.inputs)), rng.normal(size=len(s.inputs))
+    x = y - form.shift @ h
+    ydot = sf.rhs(y, h, hd)
+    assert_allclose(form.A @ x + form.E @ h + form.shift @ hd, ydot, rtol=1e-9,
+                    atol=1e-9 * np.abs(ydot).max())
+    # E by hand: [M^-1 (Kh - B M^-1 Bh); M^-1 Bh]
+    mbh = np.linalg.solve(s.M, s.Bh)
+    E = np.vstack([np.linalg.solve(s.M, s.Kh - s.B @ mbh), mbh])
+    assert_allclose(form.E, E, rtol=1e-9, atol=1e-12 * np.abs(E).max())
+    assert form.n_dof == s.n_dof
+
+
+def test_poles_are_the_eigenvalues_of_minus_L():
+    """Quarter car: the characteristic polynomial det(M s² + B s + C) has the poles as roots."""
+    s = quarter_car()
+    poles = state_form(s).poles
+    assert poles.shape == (4,)
+    for lam in poles:
+        d = np.linalg.det(s.M * lam**2 + s.B * lam + s.C)
+        scale = np.linalg.det(s.M) * abs(lam) ** 4
+        assert abs(d) < 1e-9 * scale
+    assert np.all(poles.real < 0)

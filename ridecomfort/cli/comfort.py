@@ -150,29 +150,18 @@ def _check(args: argparse.Namespace) -> None:
         require_matplotlib()
 
 
-def _road(args, vehicle):
-    import numpy as np
-
-    from .roadspec import parse_road
-
-    halves = [a.half_track for a in vehicle.axles if a.half_track is not None]
-    width = 2.0 * float(np.mean(halves)) if halves else None
-    road = None
-    for spec in args.road:
-        r = parse_road(spec, track_width=width)
-        road = r if road is None else road + r
-    return road
 
 
 def run(args: argparse.Namespace) -> int:
     from ..comfort.report import comfort_points, comfort_report, speed_sweep
     from ..derive.assembly import assemble
     from ..exceptions import InputError
+    from .roadspec import parse_roads
 
     _check(args)
     speeds = parse_speeds(args.speed)
     vehicle = load_vehicle(args)
-    road = _road(args, vehicle)
+    road = parse_roads(args.road, vehicle)
     method = args.method or ("frequency" if road.spectrum is not None else "time")
     if method == "frequency" and road.spectrum is None:
         raise InputError("--method frequency: needs one random road (--road iso8608:...); a "

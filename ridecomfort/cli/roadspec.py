@@ -8,7 +8,10 @@ from typing import Any
 from ..exceptions import InputError
 from ..model.validate import finite
 from ..road import (
+    DEFAULT_TRACK_WIDTH,
+    ISO8608_BAND,
     ISO8608_CLASSES,
+    ISO8608_LINES,
     TRACK_MODES,
     TRACKS,
     Bump,
@@ -19,9 +22,10 @@ from ..road import (
     Sine,
     iso8608,
     read_profile_csv,
+    track_width,
 )
 
-__all__ = ["ROAD_SHAPES", "parse_road", "road_help"]
+__all__ = ["ROAD_SHAPES", "parse_road", "parse_roads", "road_help"]
 
 # parameter kinds: "pos" number > 0, "num" any finite number, "nonneg" >= 0,
 # "int" whole number >= 0, "posint" >= 1, "class", "track", "tracks", "interp", "path"
@@ -40,8 +44,8 @@ ROAD_SHAPES: Mapping[str, Mapping[str, _P]] = {
              "start": ("num", 0.0), "track": ("track", "both")},
     "iso8608": {"class": ("class", _REQUIRED), "seed": ("int", 0),
                 "tracks": ("tracks", "isotropic"), "track_width": ("pos", None),
-                "n_min": ("pos", 0.011), "n_max": ("pos", 2.83), "lines": ("posint", 2000),
-                "track": ("track", "both")},
+                "n_min": ("pos", ISO8608_BAND[0]), "n_max": ("pos", ISO8608_BAND[1]),
+                "lines": ("posint", ISO8608_LINES), "track": ("track", "both")},
     "csv": {"file": ("path", _REQUIRED), "interp": ("interp", "linear"),
             "track": ("track", "both")},
     "flat": {},
@@ -111,7 +115,8 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
     spec : str
     track_width : float, m, optional
         Default B of an ``iso8608`` road with isotropic tracks when the spec
-        does not give ``track_width`` (the caller's vehicle track; else 1.5).
+        does not give ``track_width`` (the caller's vehicle track; else
+        :data:`ridecomfort.road.DEFAULT_TRACK_WIDTH`, 1.5 m).
 
     Raises
     ------
@@ -163,7 +168,7 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
         if values["n_max"] <= values["n_min"]:
             raise InputError(f"--road iso8608: n_max must be > n_min = {values['n_min']}, "
                              f"got {values['n_max']}")
-        tw = values["track_width"] or track_width or 1.5
+        tw = values["track_width"] or track_width or DEFAULT_TRACK_WIDTH
         return iso8608(values["class"], seed=values["seed"], tracks=values["tracks"],
                        track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
                        lines=values["lines"], track=tr)
@@ -173,3 +178,18 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
             return road
         return Road.on(road.left, tr, desc)
     return Road.on(prof, tr, desc)
+
+
+def parse_roads(specs, vehicle) -> Road:
+    """The sum of the roads of several ``--road`` options, for `vehicle`.
+
+    An ``iso8608`` road without ``track_width`` gets the vehicle's own,
+    :func:`ridecomfort.road.track_width` (twice the mean half track), as
+    :func:`ridecomfort.dynamics.frequency.iso8608_response` does.
+    """
+    width = track_width(vehicle)
+    road = None
+    for spec in specs:
+        r = parse_road(spec, track_width=width)
+        road = r if road is None else road + r
+    return road

@@ -97,15 +97,11 @@ def run(args: argparse.Namespace) -> int:
     from ..derive.assembly import assemble
     from ..dynamics.channels import derived_channels, main_channels
     from ..dynamics.simulate import simulate, time_grid
-    from .roadspec import parse_road
+    from .roadspec import parse_roads
 
     _check(args)
     vehicle = load_vehicle(args)
-    width = 2.0 * vehicle.axles[0].half_track if vehicle.spatial else None
-    road = None
-    for spec in args.road:
-        r = parse_road(spec, track_width=width)
-        road = r if road is None else road + r
+    road = parse_roads(args.road, vehicle)
     system = assemble(vehicle)
     chosen = list(dict.fromkeys(args.channels or ()))
     derived = list(derived_channels(system, vehicle))
