@@ -11,6 +11,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from ridecomfort.dynamics.channels import (
+    BodyPoint,
+    Channel,
     channel_matrices,
     derived_channels,
     dof_channels,
@@ -192,3 +194,53 @@ def test_plane_body_point_needs_y_zero():
         channel_matrices(sys_, v, ["body@x=1,y=0.5:acc"])
     ch = channel_matrices(sys_, v, ["body@x=1:acc"])
     assert_allclose(ch.Ca[0], [0, 1, 1, 0, 0])
+
+
+@pytest.mark.parametrize("channel, text", [
+    (Channel.dof("body.z"), "body.z"),
+    (Channel.dof("a1.z", "acc"), "a1.z:acc"),
+    (Channel.body(BodyPoint(1.2, 0.4), "acc"), "body@x=1.2,y=0.4:acc"),
+    (Channel.body(BodyPoint(-0.5), "vel"), "body@x=-0.5:vel"),
+    (Channel.body(BodyPoint(2.0, 1e-5)), "body@x=2,y=1e-05"),
+    (Channel.wheel("w1L", "travel"), "w1L:travel"),
+    (Channel.wheel("w2", "tire_force"), "w2:tire_force"),
+])
+def test_a_channel_is_a_value_whose_text_reads_back(channel, text):
+    assert str(channel) == text
+    assert Channel.parse(text) == channel
+    assert Channel.parse(f"  {text} ") == channel
+    assert hash(Channel.parse(text)) == hash(channel)
+
+
+def test_body_point_text_and_checks():
+    assert BodyPoint.parse("body@y=0.3,x=1") == BodyPoint(1.0, 0.3)
+    assert str(BodyPoint(0.1 + 0.2, -1.0)) == "body@x=0.30000000000000004,y=-1"  # exact
+    assert BodyPoint.parse(str(BodyPoint(0.1 + 0.2))) == BodyPoint(0.1 + 0.2)
+    for bad, match in [(("x", 0.0), "point: x must be a number"),
+                       ((float("inf"), 0.0), "point: x must be a finite number")]:
+        with pytest.raises(InputError, match=match):
+            BodyPoint(*bad)
+    with pytest.raises(InputError, match=r"^where: expected body@x=X\[,y=Y\]"):
+        BodyPoint.parse("body:x=1", where="where")
+    for kind, target, q, match in [("dof", "body.z", "travel", "quantity of a coordinate"),
+                                   ("wheel", "w1L", "acc", "quantity of a wheel"),
+                                   ("body", "body.z", "acc", "must be a BodyPoint"),
+                                   ("dof", BodyPoint(1.0), "acc", "non-empty name"),
+                                   ("force", "w1L", "acc", "kind must be one of")]:
+        with pytest.raises(InputError, match=match):
+            Channel(kind, target, q)
+
+
+def test_channel_objects_and_names_give_the_same_rows():
+    """A Channel is named str(channel); a name keeps its own spelling; the rows are equal."""
+    sys_, v = reduced_car_system()
+    names = ["body@x=1.2,y=0:acc", "body.z:disp", "w1L:tire_force"]
+    by_name = channel_matrices(sys_, v, names)
+    objects = [Channel.parse(n) for n in names]
+    by_object = channel_matrices(sys_, v, objects)
+    assert by_name.names == tuple(names)
+    assert by_object.names == ("body@x=1.2:acc", "body.z", "w1L:tire_force")
+    for field in ("Cq", "Cv", "Ca", "Dh", "Dhd"):
+        assert np.array_equal(getattr(by_name, field), getattr(by_object, field))
+    with pytest.raises(InputError, match="quantity of a coordinate"):
+        channel_matrices(sys_, v, ["body.z:travel"])

@@ -354,3 +354,17 @@ def test_vehicle_defaults_to_the_one_the_system_was_built_from():
     bare = replace(system, vehicle=None)
     with pytest.raises(InputError, match="give vehicle="):
         simulate(bare, road, speed=10.0, duration=0.5)
+
+
+def test_typed_channels_are_named_by_their_text_and_found_by_value():
+    from ridecomfort.dynamics.channels import BodyPoint, Channel
+
+    sys_, v = half_car_system()
+    point = Channel.body(BodyPoint(0.5), "acc")
+    typed = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
+                     channels=[point, Channel.dof("a1.z", "acc")])
+    named = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
+                     channels=["body@x=0.5:acc", "a1.z:acc"])
+    assert typed.channels == named.channels == ("body@x=0.5:acc", "a1.z:acc")
+    assert np.array_equal(typed.channel(point), named.channel("body@x=0.5:acc"))
+    assert np.array_equal(typed.values, named.values)

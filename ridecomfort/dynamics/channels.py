@@ -5,8 +5,13 @@ rows (:func:`channel_matrices`), so the same matrices serve the time
 response (:mod:`ridecomfort.dynamics.simulate`) and the frequency response
 (``y(w) = (Cq + i w Cv - w² Ca) q(w) + (Dh + i w Dhd) h(w)``).
 
-Channel names
--------------
+Channels
+--------
+A channel is a :class:`Channel` value (kind, target, quantity); its text
+form, ``str(channel)``, is its name in results and tables, and
+:meth:`Channel.parse` reads it back (the one parser of channel names: the
+functions that take channels take a :class:`Channel` or its name).
+
 =================================  ===========================================  ========
 name                               quantity                                     unit
 =================================  ===========================================  ========
@@ -15,6 +20,7 @@ name                               quantity                                     
 ``body@x=1.2,y=0.4:acc``           vertical motion of a body point (C-2):    m/s²
                                    ``w = z - y roll + x pitch``; also ``:disp``,
                                    ``:vel``; plane model ``body@x=1.2:acc``
+                                   (:class:`BodyPoint`)
 ``w1L:travel``                     suspension travel at a wheel, compression    m
                                    positive (below)
 ``w1L:tire_force``                 dynamic tire force, compression positive     N
@@ -51,18 +57,194 @@ from ..exceptions import InputError
 from ..model.validate import finite
 
 __all__ = [
+    "BodyPoint",
+    "Channel",
     "ChannelMatrices",
+    "CHANNEL_KINDS",
     "QUANTITIES",
+    "WHEEL_QUANTITIES",
     "channel_matrices",
     "dof_channels",
     "derived_channels",
     "main_channels",
     "channel_help",
+    "as_channel",
 ]
 
 #: Quantities a coordinate or body point can be asked for.
 QUANTITIES = ("disp", "vel", "acc")
-_WHEEL_QUANTITIES = ("travel", "tire_force")
+#: Quantities of a wheel: suspension travel, dynamic tire force.
+WHEEL_QUANTITIES = ("travel", "tire_force")
+#: What a channel measures: a coordinate, a body point, a wheel.
+CHANNEL_KINDS = ("dof", "body", "wheel")
+_KIND_QUANTITIES = {"dof": QUANTITIES, "body": QUANTITIES, "wheel": WHEEL_QUANTITIES}
+
+
+def _number(value: float) -> str:
+    """The shortest text that reads back as `value`: ``1.2``, ``-1``, ``2.5e-05``."""
+    text = repr(float(value))
+    return text[:-2] if text.endswith(".0") else text
+
+
+@dataclass(frozen=True)
+class BodyPoint:
+    """A point of the main body, (x, y) m from its CG (x forward, y left; CONTRACT.md section 2).
+
+    It moves vertically by ``w = z - y roll + x pitch`` (paper C-2).  Its
+    text form is ``body@x=1.2,y=0.4`` (``y`` left out when 0: ``body@x=1.2``,
+    the form of the plane model), read by :meth:`parse`.
+
+    Attributes
+    ----------
+    x, y : float, m
+        Finite.
+    """
+
+    x: float
+    y: float = 0.0
+
+    def __post_init__(self):
+        for key in ("x", "y"):
+            object.__setattr__(self, key, finite(f"point: {key}", getattr(self, key), unit="m"))
+
+    def __str__(self) -> str:
+        y = f",y={_number(self.y)}" if self.y != 0.0 else ""
+        return f"body@x={_number(self.x)}{y}"
+
+    @classmethod
+    def parse(cls, text: str, *, where: str = "point") -> BodyPoint:
+        """A body point from its text form ``body@x=X[,y=Y]`` (keys in any order).
+
+        Parameters
+        ----------
+        text : str
+        where : str
+            The head of the error messages (the parameter or option the text
+            came from).
+
+        Raises
+        ------
+        InputError
+            Not of that form, x missing, a key given twice, a value that is
+            not a finite number.
+        """
+        raw = str(text).strip()
+        head, at, args = raw.partition("@")
+        if head.strip().lower() != "body" or not at:
+            raise InputError(f"{where}: expected body@x=X[,y=Y] (m from the body CG), got "
+                             f"{raw!r}")
+        vals: dict[str, float] = {}
+        for item in args.split(","):
+            key, eq, val = item.partition("=")
+            key = key.strip().lower()
+            if not eq or key not in ("x", "y") or key in vals:
+                raise InputError(f"{where}: expected body@x=X[,y=Y] (m from the body CG), got "
+                                 f"{item.strip()!r} in {raw!r}")
+            vals[key] = finite(f"{where}: {key}", val.strip(), unit="m")
+        if "x" not in vals:
+            raise InputError(f"{where}: x is required in {raw!r}, e.g. body@x=1.2,y=0.4")
+        return cls(vals["x"], vals.get("y", 0.0))
+
+
+@dataclass(frozen=True)
+class Channel:
+    """What an output measures: ``y = Cq q + Cv q' + Ca q'' + Dh h + Dhd h'`` (module docstring).
+
+    Make one with :meth:`dof`, :meth:`body` or :meth:`wheel`; ``str()`` is
+    its name (``body.z:acc``, ``body@x=1.2,y=0.4:acc``, ``w1L:travel``),
+    :meth:`parse` reads a name.  Whether the coordinate or wheel exists is
+    checked against a system by :func:`channel_matrices`.
+
+    Attributes
+    ----------
+    kind : {"dof", "body", "wheel"}
+        :data:`CHANNEL_KINDS`.
+    target : str or BodyPoint
+        A coordinate name (``"body.z"``), a :class:`BodyPoint`, or a wheel
+        label (``"w1L"``).
+    quantity : str
+        ``"disp"``, ``"vel"``, ``"acc"`` (:data:`QUANTITIES`) of a coordinate
+        or body point; ``"travel"``, ``"tire_force"`` (:data:`WHEEL_QUANTITIES`)
+        of a wheel.
+    """
+
+    kind: str
+    target: str | BodyPoint
+    quantity: str = "disp"
+
+    def __post_init__(self):
+        if self.kind not in CHANNEL_KINDS:
+            raise InputError(f"channel: kind must be one of {', '.join(CHANNEL_KINDS)}, got "
+                             f"{self.kind!r}")
+        allowed = _KIND_QUANTITIES[self.kind]
+        if self.quantity not in allowed:
+            what = {"dof": "of a coordinate", "body": "of a body point",
+                    "wheel": "of a wheel"}[self.kind]
+            raise InputError(f"channel: quantity {what} must be one of {', '.join(allowed)}, "
+                             f"got {self.quantity!r}")
+        if (self.kind == "body") != isinstance(self.target, BodyPoint) or (
+                self.kind != "body" and not (isinstance(self.target, str) and self.target)):
+            need = "a BodyPoint" if self.kind == "body" else "a non-empty name"
+            raise InputError(f"channel: the target of a {self.kind} channel must be {need}, "
+                             f"got {self.target!r}")
+
+    @classmethod
+    def dof(cls, name: str, quantity: str = "disp") -> Channel:
+        """A generalized coordinate's displacement, velocity or acceleration."""
+        return cls("dof", name, quantity)
+
+    @classmethod
+    def body(cls, point: BodyPoint, quantity: str = "disp") -> Channel:
+        """The vertical motion of a body point."""
+        return cls("body", point, quantity)
+
+    @classmethod
+    def wheel(cls, label: str, quantity: str) -> Channel:
+        """A wheel's suspension travel or dynamic tire force."""
+        return cls("wheel", label, quantity)
+
+    def __str__(self) -> str:
+        if self.kind == "wheel":
+            return f"{self.target}:{self.quantity}"
+        return str(self.target) + ("" if self.quantity == "disp" else f":{self.quantity}")
+
+    @classmethod
+    def parse(cls, text: str) -> Channel:
+        """A channel from its name (module docstring); the inverse of ``str()``.
+
+        ``<dof>[:disp|:vel|:acc]``, ``body@x=X[,y=Y][:disp|:vel|:acc]``,
+        ``<wheel>:travel``, ``<wheel>:tire_force``.
+
+        Raises
+        ------
+        InputError
+            A name of none of these forms, naming the accepted ones.
+        """
+        raw = str(text).strip()
+        if raw.startswith("body@"):
+            point, _, q = raw.partition(":")
+            q = q or "disp"
+            if q not in QUANTITIES:
+                raise InputError(f"channel {raw!r}: quantity must be one of "
+                                 f"{', '.join(QUANTITIES)}, got {q!r}")
+            return cls.body(BodyPoint.parse(point, where=f"channel {raw!r}"), q)
+        head, _, q = raw.partition(":")
+        if not head:
+            raise InputError(f"channel {raw!r}: expected a coordinate with :disp, :vel or "
+                             f":acc, body@x=X[,y=Y]:acc, or a wheel with :travel or :tire_force")
+        if q in WHEEL_QUANTITIES:
+            return cls.wheel(head, q)
+        q = q or "disp"
+        if q not in QUANTITIES:
+            raise InputError(f"channel {raw!r}: quantity of a coordinate must be one of "
+                             f"{', '.join(QUANTITIES)} (of a wheel: "
+                             f"{', '.join(WHEEL_QUANTITIES)}), got {q!r}")
+        return cls.dof(head, q)
+
+
+def as_channel(item: Channel | str) -> Channel:
+    """A :class:`Channel`, or a channel name read by :meth:`Channel.parse`."""
+    return item if isinstance(item, Channel) else Channel.parse(item)
 
 
 @dataclass(frozen=True, eq=False)
@@ -176,7 +358,7 @@ def derived_channels(system, vehicle=None) -> tuple[str, ...]:
     """Suspension travel and dynamic tire force per wheel: ``w1L:travel``, ``w1L:tire_force``."""
     labels = ([w.label for w in vehicle.wheels] if vehicle is not None
               else [w.label for w in _wheels(system, None)])
-    return tuple(f"{lab}:{q}" for lab in labels for q in _WHEEL_QUANTITIES)
+    return tuple(str(Channel.wheel(lab, q)) for lab in labels for q in WHEEL_QUANTITIES)
 
 
 def main_channels(system, vehicle=None) -> tuple[str, ...]:
@@ -194,32 +376,6 @@ def channel_help() -> str:
             "  <wheel>:tire_force               dynamic tire force (compression > 0)")
 
 
-_POINT = re.compile(r"^body@(?P<args>[^:]*)(?::(?P<q>\w+))?$")
-
-
-def _point(name: str) -> tuple[float, float, str]:
-    m = _POINT.match(name)
-    if m is None:
-        raise InputError(f"channel {name!r}: expected body@x=X[,y=Y][:disp|:vel|:acc]")
-    q = m.group("q") or "disp"
-    if q not in QUANTITIES:
-        raise InputError(f"channel {name!r}: quantity must be one of {', '.join(QUANTITIES)}, "
-                         f"got {q!r}")
-    vals = {"x": None, "y": 0.0}
-    seen = set()
-    for item in m.group("args").split(","):
-        key, eq, val = item.partition("=")
-        key = key.strip()
-        if not eq or key not in vals or key in seen:
-            raise InputError(f"channel {name!r}: expected body@x=X[,y=Y] (m from the body CG), "
-                             f"got {item.strip()!r}")
-        seen.add(key)
-        vals[key] = finite(f"channel {name!r}: {key}", val.strip())
-    if vals["x"] is None:
-        raise InputError(f"channel {name!r}: x is required, e.g. body@x=1.2,y=0.4:acc")
-    return vals["x"], vals["y"], q
-
-
 def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
                      ) -> ChannelMatrices:
     """The rows of ``y = Cq q + Cv q' + Ca q'' + Dh h + Dhd h'`` for named channels.
@@ -232,12 +388,15 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
     vehicle : Vehicle, optional
         Gives the wheel positions and labels; without it they are read from
         the matrices (each wheel's coupling to the body is ``c (1, -y, x)``).
-    channels : iterable of str, optional
-        Names as in the module docstring; default :func:`derived_channels`.
+    channels : iterable of Channel or str, optional
+        :class:`Channel` values or their names (module docstring, read by
+        :meth:`Channel.parse`); default :func:`derived_channels`.
 
     Returns
     -------
     ChannelMatrices
+        Each row named as given: a name keeps its own spelling
+        (``body@x=1.2,y=0:acc``), a :class:`Channel` is named ``str(channel)``.
 
     Raises
     ------
@@ -246,33 +405,35 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
     """
     if system.symbolic:
         raise InputError("channels: need a numeric system (call system.numeric())")
-    names = tuple(derived_channels(system, vehicle) if channels is None else channels)
+    items = tuple(derived_channels(system, vehicle) if channels is None else channels)
     nd, ni = len(system.dof), len(system.inputs)
-    rows = {k: np.zeros((len(names), nd)) for k in ("q", "v", "a")}
-    drows = {k: np.zeros((len(names), ni)) for k in ("h", "hd")}
+    rows = {k: np.zeros((len(items), nd)) for k in ("q", "v", "a")}
+    drows = {k: np.zeros((len(items), ni)) for k in ("h", "hd")}
+    names: list[str] = []
     units: list[str] = []
     idx = _index(system)
     wheels = None
     Kh = np.asarray(system.Kh, dtype=float)
     Bh = np.asarray(system.Bh, dtype=float)
     slot = {"disp": "q", "vel": "v", "acc": "a"}
-    for r, raw in enumerate(names):
-        name = str(raw).strip()
-        if name.startswith("body@"):
-            x, y, q = _point(name)
-            rows[slot[q]][r] = _body_gradient(system, x, y)
+    for r, item in enumerate(items):
+        ch = as_channel(item)
+        name = str(item).strip()        # a name keeps its own spelling; a Channel its str()
+        names.append(name)
+        q = ch.quantity
+        if ch.kind == "body":
+            rows[slot[q]][r] = _body_gradient(system, ch.target.x, ch.target.y)
             units.append(_dof_unit("body.z", q))
             continue
-        head, _, q = name.partition(":")
-        if head in idx:
-            q = q or "disp"
-            if q not in QUANTITIES:
-                raise InputError(f"channel {name!r}: quantity of a coordinate must be one of "
-                                 f"{', '.join(QUANTITIES)}, got {q!r}")
+        head = ch.target
+        if ch.kind == "dof" and head in idx:
             rows[slot[q]][r, idx[head]] = 1.0
             units.append(_dof_unit(head, q))
             continue
-        if q in _WHEEL_QUANTITIES:
+        if ch.kind == "wheel" and head in idx:
+            raise InputError(f"channel {name!r}: quantity of a coordinate must be one of "
+                             f"{', '.join(QUANTITIES)}, got {q!r}")
+        if ch.kind == "wheel":
             if wheels is None:
                 wheels = {w.label: w for w in _wheels(system, vehicle)}
             if head not in wheels:
@@ -311,6 +472,6 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
         raise InputError(f"channel {name!r}: unknown; expected a coordinate "
                          f"({', '.join(system.dof[:3])}, ...) with :disp, :vel or :acc, "
                          f"body@x=X[,y=Y]:acc, or a wheel with :travel or :tire_force")
-    return ChannelMatrices(tuple(str(n).strip() for n in names), tuple(units), rows["q"],
-                           rows["v"], rows["a"], drows["h"], drows["hd"])
+    return ChannelMatrices(tuple(names), tuple(units), rows["q"], rows["v"], rows["a"],
+                           drows["h"], drows["hd"])
 

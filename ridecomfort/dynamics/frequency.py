@@ -89,8 +89,13 @@ class FrequencyResponse:
     inputs: tuple[str, ...]
     units: tuple[str, ...] = ()
 
-    def response(self, output: str, input: str | None = None) -> np.ndarray:
-        """``H`` of one output (and one input), shape (n_freq,) or (n_freq, n_inputs)."""
+    def response(self, output: Any, input: str | None = None) -> np.ndarray:
+        """``H`` of one output (and one input), shape (n_freq,) or (n_freq, n_inputs).
+
+        `output` is a name of :attr:`outputs` or a
+        :class:`~ridecomfort.dynamics.channels.Channel` (looked up by ``str()``).
+        """
+        output = str(output)
         if output not in self.outputs:
             raise InputError(f"output: expected one of {', '.join(self.outputs)}, got {output!r}")
         col = self.H[:, self.outputs.index(output), :]

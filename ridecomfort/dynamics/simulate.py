@@ -54,7 +54,7 @@ import numpy as np
 from ..exceptions import ComputationError, InputError
 from ..model.validate import positive
 from ..road import Road, wheel_inputs, wheel_offsets, wheel_tracks
-from .channels import channel_matrices, derived_channels, dof_channels
+from .channels import Channel, channel_matrices, derived_channels, dof_channels
 from .fit import vehicle_of
 from .statespace import state_form
 
@@ -105,13 +105,25 @@ class Response:
     method: str
     speed: float
 
-    def channel(self, name: str) -> np.ndarray:
+    def channel(self, name: str | Channel) -> np.ndarray:
         """One series by name: a derived channel, a coordinate, ``<dof>:vel``, ``<dof>:acc``.
+
+        Parameters
+        ----------
+        name : str or Channel
+            A :class:`~ridecomfort.dynamics.channels.Channel` is looked up by
+            its name, ``str(channel)``.
 
         Returns
         -------
         ndarray, shape (n_t,)
+
+        Raises
+        ------
+        InputError
+            No such channel or coordinate.
         """
+        name = str(name)
         if name in self.channels:
             return self.values[self.channels.index(name)]
         head, _, q = name.partition(":")
@@ -318,7 +330,7 @@ def _height_function(road: Road, vehicle, speed: float):
 
 def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
              dt: float = 0.001, method: str = "exact",
-             channels: Iterable[str] | None = None,
+             channels: Iterable[Channel | str] | None = None,
              rtol: float = 1e-9, atol: float | None = None) -> Response:
     """Response of a vehicle driving over `road` at constant `speed`, from rest.
 
@@ -340,9 +352,10 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         Sample interval (default 0.001 s).
     method : {"exact", "rk45", "dop853"}, optional
         Module docstring.  Default ``"exact"``.
-    channels : iterable of str, optional
-        Derived channels (:mod:`ridecomfort.dynamics.channels`); default the travel
-        and tire force of every wheel.
+    channels : iterable of Channel or str, optional
+        Derived channels: :class:`~ridecomfort.dynamics.channels.Channel`
+        values or their names (:mod:`ridecomfort.dynamics.channels`); default
+        the travel and tire force of every wheel.
     rtol, atol : float, optional
         Tolerances of the Runge-Kutta methods; `atol` defaults to
         ``1e-3 * rtol`` times the largest road height (at least 1 mm).

@@ -203,7 +203,9 @@ def _is_channel(obj: Any) -> bool:
 
 
 def _expand_outputs(dof: Sequence[str], outputs: Any) -> list[Any]:
-    if isinstance(outputs, str) or _is_channel(outputs):
+    from .channels import Channel
+
+    if isinstance(outputs, str | Channel) or _is_channel(outputs):
         outputs = [outputs]
     out: list[Any] = []
     for item in outputs:
@@ -224,8 +226,9 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     ----------
     system : LinearSystem
         Numeric.
-    outputs : str, channel, or sequence of them
-        Channel names of :mod:`ridecomfort.dynamics.channels`: ``"body.z"``
+    outputs : str, Channel, channel matrices, or a sequence of them
+        :class:`~ridecomfort.dynamics.channels.Channel` values or their
+        names (:mod:`ridecomfort.dynamics.channels`): ``"body.z"``
         (displacement, m or rad), ``"body.z:vel"``, ``"body.z:acc"``,
         ``"body@x=1.2,y=0.4:acc"``, ``"w1L:travel"``, ``"w1L:tire_force"``;
         the groups ``"displacement"``, ``"velocity"``, ``"acceleration"`` for
@@ -241,7 +244,7 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     ridecomfort.dynamics.channels.ChannelMatrices
         All outputs stacked, in the order given.
     """
-    from .channels import ChannelMatrices, channel_matrices
+    from .channels import Channel, ChannelMatrices, channel_matrices
 
     dof = tuple(system.dof)
     n_dof, n_in = len(dof), len(system.inputs)
@@ -252,16 +255,17 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     k = 0
     while k < len(items):
         item = items[k]
-        if isinstance(item, str):  # a run of names, resolved together by channels.py
+        if isinstance(item, str | Channel):  # a run of channels, resolved together
             run = []
-            while k < len(items) and isinstance(items[k], str):
+            while k < len(items) and isinstance(items[k], str | Channel):
                 run.append(items[k])
                 k += 1
             item = channel_matrices(system, vehicle, run)
         elif _is_channel(item):
             k += 1
         else:
-            raise InputError(f"outputs: expected a channel name or a channel, got {item!r}")
+            raise InputError(f"outputs: expected a channel name or a channel (a Channel, or "
+                             f"channel matrices), got {item!r}")
         mats = [np.atleast_2d(np.asarray(getattr(item, a), dtype=float))
                 for a in ("Cq", "Cv", "Ca", "Dh", "Dhd")]
         count = mats[0].shape[0]
