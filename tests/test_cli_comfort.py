@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from ridecomfort.cli import comfort as comfort_cli
+from ridecomfort.cli.points import parse_point, parse_points
 from ridecomfort.cli.roadspec import parse_road
-from ridecomfort.comfort.report import comfort_points, frequency_comfort
+from ridecomfort.comfort import frequency_comfort
 from ridecomfort.derive.assembly import assemble
 from ridecomfort.examples import load_example
 
@@ -49,12 +50,12 @@ def test_json_report_schema_and_values_equal_the_api(run):
     assert set(data["grid"]) == {"band_hz", "breakpoints_hz", "rule", "points_per_decade",
                                  "points", "rel_change", "out_of_band"}
     assert data["grid"]["rel_change"] < 1e-6
-    assert [p["name"] for p in data["points"]] == ["a1", "body:x=1.2,y=0.4"]
+    assert [p["name"] for p in data["points"]] == ["a1", "body@x=1.2,y=0.4"]  # canonical form
     vehicle = load_example("car")
     road = parse_road("iso8608:class=C,seed=2", track_width=1.51)
     ref = frequency_comfort(assemble(vehicle), road, vehicle=vehicle, speed=20.0,
-                            duration=120.0, points=comfort_points(
-                                vehicle, ["a1", "body:x=1.2,y=0.4"], rotational=True))
+                            duration=120.0, points=parse_points(
+                                ["a1", "body:x=1.2,y=0.4"], vehicle, rotational=True))
     for p, q in zip(data["points"], ref.points, strict=True):
         assert set(p) == {"name", "description", "position", "a_v", "reactions", "axes"}
         assert p["a_v"] == pytest.approx(q.a_v, rel=1e-14)
@@ -142,7 +143,8 @@ def test_speed_sweep_table_json_and_plot(run, tmp_path):
         z = p["axes"][0]
         assert len(z["a_w"]) == 5 and len(p["reactions"]) == 5
         for v, a_w in zip(data["speeds_m_s"], z["a_w"], strict=True):
-            ref = frequency_comfort(system, road, vehicle=vehicle, speed=v, points=[p["name"]])
+            ref = frequency_comfort(system, road, vehicle=vehicle, speed=v,
+                                    points=[parse_point(p["name"], vehicle)])
             assert a_w == pytest.approx(ref.points[0].axes[0].a_w, rel=1e-14)
     status, out, err = run("comfort", "--example", "bus", "--road", "iso8608:class=B",
                            "--speed", "10,20")

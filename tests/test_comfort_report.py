@@ -28,21 +28,25 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from ridecomfort.cli.points import parse_point
 from ridecomfort.cli.roadspec import parse_road
-from ridecomfort.comfort import COMFORT_BANDS, weighting
-from ridecomfort.comfort.report import (
+from ridecomfort.comfort import (
+    COMFORT_BANDS,
     ComfortReport,
+    MassPoint,
+    comfort_point,
     comfort_points,
     comfort_report,
     effective_bandwidth,
     frequency_comfort,
     gaussian_vdv,
-    parse_point,
     settling_time,
     speed_sweep,
     time_comfort,
+    weighting,
 )
 from ridecomfort.derive.assembly import assemble
+from ridecomfort.dynamics.channels import BodyPoint, Channel
 from ridecomfort.dynamics.frequency import road_frequency_response
 from ridecomfort.examples import load_example
 from ridecomfort.exceptions import InputError
@@ -114,7 +118,7 @@ def test_time_domain_over_one_road_period_equals_the_line_sum(car):
     """
     vehicle, system = car
     road = iso8608("C", seed=3, track_width=_width(vehicle), n_min=0.01, n_max=2.01, lines=400)
-    points = comfort_points(vehicle, ["a1", "body:x=1.2,y=0.4"], rotational=True)
+    points = comfort_points(vehicle, [MassPoint(1), BodyPoint(1.2, 0.4)], rotational=True)
     rep = time_comfort(system, road, vehicle=vehicle, speed=SPEED, duration=20.0, points=points,
                        dt=0.0025)
     assert rep.record.samples == 8000
@@ -133,7 +137,7 @@ def random_pair(car):
     """The default ISO 8608 road (2000 lines), class C, 60 s at 20 m/s, both methods."""
     vehicle, system = car
     road = iso8608("C", seed=0, track_width=_width(vehicle))
-    points = comfort_points(vehicle, ["a1", "body:x=1.2,y=0.4"])
+    points = comfort_points(vehicle, [MassPoint(1), BodyPoint(1.2, 0.4)])
     freq = frequency_comfort(system, road, vehicle=vehicle, speed=SPEED, duration=60.0,
                              points=points)
     time = time_comfort(system, road, vehicle=vehicle, speed=SPEED, duration=60.0,
@@ -225,7 +229,7 @@ def test_time_domain_only_figures(random_pair):
 def test_a_w_doubles_from_one_road_class_to_the_next(car):
     """Gd(n0) grows 4-fold per class, so a_w (linear in the road) exactly 2-fold."""
     vehicle, system = car
-    points = comfort_points(vehicle, ["a1", "body:x=1.2,y=0.4"], rotational=True)
+    points = comfort_points(vehicle, [MassPoint(1), BodyPoint(1.2, 0.4)], rotational=True)
     values = []
     for c in "ABCDE":
         road = iso8608(c, seed=1, track_width=_width(vehicle))
@@ -257,7 +261,8 @@ def test_sine_road_a_w_is_w_times_h_times_amplitude_over_root_two(car, track):
     vehicle, system = car
     A, lam, v = 0.01, 4.0, 16.0
     road = parse_road(f"sine:amplitude={A},wavelength={lam},track={track}")
-    points = comfort_points(vehicle, ["a1", "body:x=-1,y=-0.5", "body"], rotational=True)
+    points = comfort_points(vehicle, [MassPoint(1), BodyPoint(-1, -0.5), BodyPoint(0, 0)],
+                            rotational=True)
     rep = time_comfort(system, road, vehicle=vehicle, speed=v, duration=10.0, points=points)
     assert rep.record.settle > 2.75 / v + settling_time(system, weightings=("Wk", "We"))
     f0 = v / lam
@@ -310,28 +315,35 @@ def test_default_points_are_the_seats_or_the_body_cg():
     unnamed = dataclasses.replace(truck, added_masses=tuple(
         dataclasses.replace(am, name=f"mass {i}") for i, am in enumerate(truck.added_masses)))
     assert [p.name for p in comfort_points(unnamed)] == ["a1", "a3"]  # every one-point mass
-    assert [p.name for p in comfort_points(truck, (t for t in ["a2", "body", "a2"]))] == \
+    assert [p.name for p in comfort_points(truck, (t for t in [MassPoint(2), BodyPoint(0, 0),
+                                                                MassPoint(2)]))] == \
         ["a2", "body"]  # any iterable; repeats listed once
-    assert comfort_points(truck, ["a2"])[0].position == "floor"  # the 4-mount power unit
+    assert comfort_points(truck, [MassPoint(2)])[0].position == "floor"  # the 4-mount power unit
     car = load_example("car")
     bare = dataclasses.replace(car, added_masses=())
-    assert [(p.name, p.channels) for p in comfort_points(bare)] == [("body", ("body.z:acc",))]
+    assert [(p.name, p.channels) for p in comfort_points(bare)] == \
+        [("body", (Channel.dof("body.z", "acc"),))]
 
 
 def test_parse_point_forms_and_errors():
+    """The command line's --at forms (ridecomfort.cli.points), into the library's points."""
     car = load_example("car")
-    assert parse_point("a1", car).channels == ("a1.z:acc",)
+    assert tuple(map(str, parse_point("a1", car).channels)) == ("a1.z:acc",)
     assert parse_point("Driver Seat", car).name == "a1"
-    p = parse_point("body:x=1.2,y=0.4", car)
-    assert (p.name, p.channels, p.position) == ("body:x=1.2,y=0.4", ("body@x=1.2,y=0.4:acc",),
-                                               "floor")
+    # one syntax with --channel (body@...), the older --at form body:... read the same
+    for text in ("body@x=1.2,y=0.4", "body:x=1.2,y=0.4", "body@y=0.4,x=1.2"):
+        p = parse_point(text, car)
+        assert (p.name, tuple(map(str, p.channels)), p.position) == \
+            ("body@x=1.2,y=0.4", ("body@x=1.2,y=0.4:acc",), "floor")
+        assert p == comfort_point(car, BodyPoint(1.2, 0.4)) and p.place == BodyPoint(1.2, 0.4)
     assert parse_point("a1", car, rotational=True).axes == ("z", "rx", "ry")
     assert parse_point("body:x=1", car, rotational=True).axes == ("z",)
     half = load_example("half-car")
-    assert parse_point("a1", half, rotational=True).channels == ("a1.z:acc", "body.pitch:acc")
+    assert parse_point("a1", half, rotational=True).channels == (
+        Channel.dof("a1.z", "acc"), Channel.dof("body.pitch", "acc"))
     for bad, msg in [("a2", "unknown added mass 'a2'"), ("seat", "unknown point 'seat'"),
                      ("body:y=1", "x is required"), ("body:x=one", "x must be a number"),
-                     ("body:z=1", "expected body:x=X")]:
+                     ("body:z=1", "expected body@x=X")]:
         with pytest.raises(InputError, match=msg):
             parse_point(bad, car)
     with pytest.raises(InputError, match="plane model has no roll"):
@@ -342,7 +354,7 @@ def test_rotational_total_value_uses_the_comfort_factors(car):
     vehicle, system = car
     road = iso8608("D", seed=2, track_width=_width(vehicle))
     rep = frequency_comfort(system, road, vehicle=vehicle, speed=15.0,
-                            points=comfort_points(vehicle, ["a1"], rotational=True))
+                            points=comfort_points(vehicle, [MassPoint(1)], rotational=True))
     p = rep.point("a1")
     z, rx, ry = (p.axis(a) for a in ("z", "rx", "ry"))
     assert (rx.factor, ry.factor, rx.unit) == (0.63, 0.40, "rad/s²")

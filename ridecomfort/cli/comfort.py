@@ -37,10 +37,7 @@ falls in (the bands overlap, so one or two).
 
 points (--at, repeatable; default every one-point added mass, the seats, else
 the body CG):
-  a1, a2, ...          an added mass (its CG's vertical acceleration)
-  NAME                 an added mass by its name, e.g. "driver seat"
-  body                 the body CG
-  body:x=X,y=Y         a body point, m from the CG (plane model: body:x=X)
+{points}
 
 speeds (--speed): V, or START:STOP:STEP (a sweep, STOP included), or V1,V2,...
 
@@ -50,7 +47,7 @@ roads (--road SHAPE:name=value,...):
 examples:
   ridecomfort comfort --example car --road iso8608:class=C --speed 20
   ridecomfort comfort --example car --road iso8608:class=C --speed 20 --at a1 \\
-      --at body:x=1.2,y=0.4 --rotational --format json
+      --at body@x=1.2,y=0.4 --rotational --format json
   ridecomfort comfort --example bus --road iso8608:class=B --speed 10:30:5 --plot sweep.png
   ridecomfort comfort --example car --road iso8608:class=C,seed=3 --speed 20 --method time \\
       --duration 120
@@ -63,6 +60,8 @@ MAX_SPEEDS = 200
 
 
 def register(subparsers) -> None:
+    from ..comfort import DURATION, TIME_STEP
+    from .points import AT_HELP
     from .roadspec import road_help
 
     parser = subparsers.add_parser(
@@ -70,7 +69,7 @@ def register(subparsers) -> None:
         description="ISO 2631-1 ride comfort at the seats and chosen body points of a "
         "vehicle driving over a road: exactly in the frequency domain on an ISO 8608 "
         "random road, or from a simulated time history.",
-        epilog=_EPILOG.format(roads=road_help()), formatter_class=formatter())
+        epilog=_EPILOG.format(roads=road_help(), points=AT_HELP), formatter_class=formatter())
     add_vehicle_arguments(parser)
     parser.add_argument("--road", action="append", required=True, metavar="SPEC",
                         help="road, e.g. iso8608:class=C or bump:height=0.05,length=0.5 "
@@ -78,17 +77,17 @@ def register(subparsers) -> None:
     parser.add_argument("--speed", required=True, metavar="V",
                         help="speed in m/s (> 0), or a sweep START:STOP:STEP or V1,V2,...")
     parser.add_argument("--at", action="append", metavar="POINT",
-                        help="where: a1, 'driver seat', body, body:x=1.2,y=0.4 (repeatable)")
+                        help="where: a1, 'driver seat', body, body@x=1.2,y=0.4 (repeatable)")
     parser.add_argument("--rotational", action="store_true",
                         help="also roll and pitch at the seats (We, k = 0.63, 0.40 m/rad)")
-    parser.add_argument("--duration", type=float, default=60.0, metavar="T",
+    parser.add_argument("--duration", type=float, default=DURATION, metavar="T",
                         help="exposure for the VDV, and the record length of the time method, "
-                        "s (default 60)")
+                        f"s (default {DURATION:g})")
     parser.add_argument("--method", choices=("frequency", "time"),
                         help="frequency (exact, random roads; default there) or time "
                         "(simulation; default on other roads)")
-    parser.add_argument("--dt", type=float, default=0.0025, metavar="DT",
-                        help="time method: sample interval, s (default 0.0025)")
+    parser.add_argument("--dt", type=float, default=TIME_STEP, metavar="DT",
+                        help=f"time method: sample interval, s (default {TIME_STEP:g})")
     parser.add_argument("--settle", type=float, metavar="S",
                         help="time method: simulated time dropped before the record, s "
                         "(default: until the start transient has decayed 1000-fold on a "
@@ -153,9 +152,10 @@ def _check(args: argparse.Namespace) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..comfort.report import comfort_points, comfort_report, speed_sweep
+    from ..comfort.report import comfort_report, speed_sweep
     from ..derive.assembly import assemble
     from ..exceptions import InputError
+    from .points import parse_points
     from .roadspec import parse_roads
 
     _check(args)
@@ -168,7 +168,7 @@ def run(args: argparse.Namespace) -> int:
                          "deterministic or combined road has no PSD, use --method time")
     if method == "time" and args.dt > args.duration:
         raise InputError(f"--dt: must be <= --duration = {args.duration:g} s, got {args.dt:g}")
-    points = comfort_points(vehicle, args.at, rotational=args.rotational)
+    points = parse_points(args.at, vehicle, rotational=args.rotational)
     system = assemble(vehicle)
     options = {}
     if method == "time":
@@ -282,6 +282,8 @@ def _table(header: list[str], rows: list[list[str]], right: set[int]) -> list[st
 
 def format_report(out: dict) -> str:
     """The report as a table per point for people."""
+    from ..comfort import ISO2631_BAND_HZ
+
     v = out["speed_m_s"]
     how = "frequency domain (exact for the random road)" if out["method"] == "frequency" \
         else "time domain (simulated)"
@@ -309,8 +311,10 @@ def format_report(out: dict) -> str:
     if out["grid"] is not None:
         g = out["grid"]
         oob = max((x for x in g["out_of_band"].values() if x is not None), default=0.0)
+        lo, hi = ISO2631_BAND_HZ
         lines.append(f"band {g['band_hz'][0]:g}-{g['band_hz'][1]:.4g} Hz (ISO 2631-1's "
-                     f"0.5-80 Hz within the road's band); {g['rule']}, {g['points_per_decade']}"
+                     f"{lo:g}-{hi:g} Hz within the road's band); {g['rule']}, "
+                     f"{g['points_per_decade']}"
                      f" points per decade ({g['points']} points), a_w² changed by "
                      f"{g['rel_change']:.1e} on the last doubling; the road band outside it "
                      f"adds at most {100 * oob:.2g} % to a_w²")

@@ -41,6 +41,7 @@ from ..exceptions import InputError
 from .weighting import _fs, _signal, apply_weighting
 
 __all__ = [
+    "MTVV_TAU",
     "COMFORT_BANDS",
     "COMFORT_FACTORS",
     "CREST_FACTOR_LIMIT",
@@ -61,6 +62,8 @@ __all__ = [
     "weighted_rms",
 ]
 
+#: Integration time of the running r.m.s. and the MTVV, s (ISO 2631-1:1997, 6.3.1).
+MTVV_TAU = 1.0
 #: Crest factor up to which the basic (r.m.s.) method is normally sufficient, ISO 2631-1 6.2.
 CREST_FACTOR_LIMIT = 9.0
 #: MTVV/a_w above which the additional methods are advised, ISO 2631-1 6.3.3.
@@ -103,7 +106,7 @@ def _window(n: int, fs: float, tau: float, where: str) -> int:
     return window
 
 
-def running_rms(a_w: ArrayLike, fs: float, *, tau: float = 1.0) -> np.ndarray:
+def running_rms(a_w: ArrayLike, fs: float, *, tau: float = MTVV_TAU) -> np.ndarray:
     """Running r.m.s. with linear integration (ISO 2631-1 6.3.1, eq. (2)).
 
     ``a_w(t0) = (1/tau int_{t0-tau}^{t0} a_w(t)^2 dt)^(1/2)`` over every
@@ -142,7 +145,7 @@ def running_rms(a_w: ArrayLike, fs: float, *, tau: float = 1.0) -> np.ndarray:
     return np.sqrt(np.maximum(sums, 0.0) / window)
 
 
-def mtvv(a_w: ArrayLike, fs: float, *, tau: float = 1.0) -> float:
+def mtvv(a_w: ArrayLike, fs: float, *, tau: float = MTVV_TAU) -> float:
     """Maximum transient vibration value, the largest running r.m.s. (ISO 2631-1 6.3.1, eq. (4)).
 
     Parameters
@@ -265,7 +268,7 @@ class VibrationEvaluation:
 
 
 def evaluate(name: str, signal: ArrayLike, fs: float, *, method: str = "fft",
-             periodic: bool = True, tau: float = 1.0) -> VibrationEvaluation:
+             periodic: bool = True, tau: float = MTVV_TAU) -> VibrationEvaluation:
     """Weight a raw acceleration and compute its ISO 2631-1 figures.
 
     Parameters
