@@ -49,7 +49,7 @@ _NOTE_SAMPLES = 200_000
 
 def register(subparsers) -> None:
     from ..dynamics.channels import channel_help
-    from ..dynamics.simulate import METHODS
+    from ..dynamics.simulate import METHODS, SAMPLE_INTERVAL
     from .roadspec import road_help
 
     parser = subparsers.add_parser(
@@ -66,8 +66,8 @@ def register(subparsers) -> None:
                         help="vehicle speed, m/s (> 0)")
     parser.add_argument("--duration", type=float, required=True, metavar="T",
                         help="simulated time, s (> 0)")
-    parser.add_argument("--dt", type=float, default=0.001, metavar="DT",
-                        help="sample interval, s (default 0.001)")
+    parser.add_argument("--dt", type=float, default=SAMPLE_INTERVAL, metavar="DT",
+                        help=f"sample interval, s (default {SAMPLE_INTERVAL:g})")
     parser.add_argument("--method", choices=METHODS, default="exact",
                         help="exact (matrix exponential, default), rk45 or dop853 "
                         "(Runge-Kutta, scipy solve_ivp)")
@@ -145,12 +145,13 @@ def write_csv(path: str, resp) -> int:
 
 def _series(resp, name: str):
     """A series of the response and its unit."""
+    from ..dynamics.channels import Channel, dof_unit
+
     if name in resp.channels:
         return resp.channel(name), resp.units[resp.channels.index(name)]
-    head, _, q = name.partition(":")
-    base = "rad" if head.endswith((".roll", ".pitch")) else "m"
-    unit = {"": base, "disp": base, "vel": f"{base}/s", "acc": f"{base}/s²"}[q]
-    return resp.channel(name), unit
+    series = resp.channel(name)         # a coordinate, or an error naming what there is
+    ch = Channel.parse(name)
+    return series, dof_unit(str(ch.target), ch.quantity)
 
 
 def format_summary(resp, names, *, title: str = "", dt: float | None = None) -> str:

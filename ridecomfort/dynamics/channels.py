@@ -65,6 +65,7 @@ __all__ = [
     "WHEEL_QUANTITIES",
     "channel_matrices",
     "dof_channels",
+    "dof_unit",
     "derived_channels",
     "main_channels",
     "channel_help",
@@ -340,7 +341,10 @@ def _wheels(system, vehicle) -> list[_Wheel]:
     return out
 
 
-def _dof_unit(dof: str, quantity: str) -> str:
+def dof_unit(dof: str, quantity: str = "disp") -> str:
+    """The unit of a coordinate's displacement, velocity or acceleration: m or rad, /s, /s²."""
+    if quantity not in QUANTITIES:
+        raise InputError(f"quantity: expected one of {', '.join(QUANTITIES)}, got {quantity!r}")
     base = "rad" if dof.endswith((".roll", ".pitch")) else "m"
     return {"disp": base, "vel": f"{base}/s", "acc": f"{base}/s²"}[quantity]
 
@@ -351,7 +355,8 @@ def dof_channels(system) -> tuple[str, ...]:
     ``body.z, ..., body.z:vel, body.z:acc, ...``: first every displacement
     (named by the coordinate), then ``<dof>:vel``, ``<dof>:acc`` per coordinate.
     """
-    return tuple(system.dof) + tuple(f"{d}:{q}" for d in system.dof for q in ("vel", "acc"))
+    return tuple(system.dof) + tuple(str(Channel.dof(d, q)) for d in system.dof
+                                     for q in ("vel", "acc"))
 
 
 def derived_channels(system, vehicle=None) -> tuple[str, ...]:
@@ -363,7 +368,7 @@ def derived_channels(system, vehicle=None) -> tuple[str, ...]:
 
 def main_channels(system, vehicle=None) -> tuple[str, ...]:
     """The channels of a summary: body and added-mass accelerations, travels, tire forces."""
-    accs = [f"{d}:acc" for d in system.dof
+    accs = [str(Channel.dof(d, "acc")) for d in system.dof
             if d.startswith("body.") or (d.startswith("a") and d.endswith(".z"))]
     return tuple(accs) + derived_channels(system, vehicle)
 
@@ -423,12 +428,12 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
         q = ch.quantity
         if ch.kind == "body":
             rows[slot[q]][r] = _body_gradient(system, ch.target.x, ch.target.y)
-            units.append(_dof_unit("body.z", q))
+            units.append(dof_unit("body.z", q))
             continue
         head = ch.target
         if ch.kind == "dof" and head in idx:
             rows[slot[q]][r, idx[head]] = 1.0
-            units.append(_dof_unit(head, q))
+            units.append(dof_unit(head, q))
             continue
         if ch.kind == "wheel" and head in idx:
             raise InputError(f"channel {name!r}: quantity of a coordinate must be one of "
