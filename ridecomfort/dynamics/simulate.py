@@ -58,11 +58,13 @@ from .channels import Channel, channel_matrices, derived_channels, dof_channels
 from .fit import vehicle_of
 from .statespace import state_form
 
-__all__ = ["Response", "simulate", "METHODS", "time_grid"]
+__all__ = ["Response", "simulate", "METHODS", "SAMPLE_INTERVAL", "time_grid"]
 
 #: Integration methods of :func:`simulate`.
 METHODS = ("exact", "rk45", "dop853")
 _IVP = {"rk45": "RK45", "dop853": "DOP853"}
+#: Default sample interval of :func:`simulate`, s (1 kHz).
+SAMPLE_INTERVAL = 0.001
 #: Most samples one call may produce (memory guard).
 MAX_SAMPLES = 20_000_000
 
@@ -178,13 +180,33 @@ def _expm(X: np.ndarray) -> np.ndarray:
     matrix exponential revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005,
     pp. 1179-1193 (Algorithm 2.3, degree 13 only), after balancing
     (:func:`_balance`: the squarings follow the balanced norm, which keeps a
-    stiff hold matrix accurate), with numpy's products.  It is here, not
-    ``scipy.linalg.expm``, because numpy and scipy link separate OpenBLAS
-    builds with separate thread pools: alternating between them, as a
-    simulation does (scipy's exponential, numpy's products), made
-    ``simulate`` 2 to 10 times slower on a 2-core machine (measured in
-    ``benchmarks/``).  The tests check it against exact exponentials, a
-    40-digit one of a stiff hold matrix, and scipy's.
+    stiff hold matrix accurate), with numpy's products.  The tests check it
+    against exact exponentials, a 40-digit one of a stiff hold matrix, and
+    scipy's.
+
+    It is here, not ``scipy.linalg.expm``, because numpy and scipy link
+    separate OpenBLAS builds with separate thread pools, and a simulation
+    alternates between them (the exponential, then numpy's products).
+    ``python -m benchmarks.expm`` measures ``simulate`` called 10 times
+    back to back (a bump, 2 s at 1 kHz) with each exponential, side by side;
+    three runs on 2 cores shared with other work (load 3 to 5, spreads of
+    40-500 %), ``benchmarks/results/2026-12-15-expm.txt``:
+
+    - default thread pools (what a caller gets): scipy's made ``simulate``
+      slower in 8 of 9 cases, 1.6-5.5x at 23 and 35 DOF, 2.1-3.4x at 11 DOF
+      in two runs (0.89x, i.e. faster, in the quietest one);
+    - under ``threadpoolctl.threadpool_limits(1)`` around the loop, scipy's
+      is faster in every case: ``simulate`` 1.1-2.1x, the exponential alone
+      (54 to 102 square) 1.6-4.6x; and ``simulate`` itself is then 1.8-6.6x
+      faster at 23-35 DOF than on the default pools;
+    - scipy's with the pools held at one thread for its own call only
+      (threadpoolctl, 13 us per call) is about as fast as this one
+      (0.44-1.7x of its time).
+
+    So the gain is real for the default configuration (from 11 DOF up), not
+    under a thread limit; the alternative that would serve both needs
+    threadpoolctl at run time, and on a loaded machine the larger gain is
+    to limit the BLAS threads of the whole simulation.
     """
     X, scale = _balance(X)
     b = _PADE13
@@ -329,7 +351,7 @@ def _height_function(road: Road, vehicle, speed: float):
 
 
 def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
-             dt: float = 0.001, method: str = "exact",
+             dt: float = SAMPLE_INTERVAL, method: str = "exact",
              channels: Iterable[Channel | str] | None = None,
              rtol: float = 1e-9, atol: float | None = None) -> Response:
     """Response of a vehicle driving over `road` at constant `speed`, from rest.
@@ -349,7 +371,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         and wheel sides (tracks), wheel positions for the channels.  Default:
         ``system.vehicle``, the description the system was built from.
     dt : float, s, optional
-        Sample interval (default 0.001 s).
+        Sample interval (default :data:`SAMPLE_INTERVAL`, 0.001 s).
     method : {"exact", "rk45", "dop853"}, optional
         Module docstring.  Default ``"exact"``.
     channels : iterable of Channel or str, optional
