@@ -453,3 +453,18 @@ def test_a_statistical_error_that_cannot_be_estimated_is_a_warning(car):
         rep = time_comfort(system, road, vehicle=vehicle, speed=16.0, duration=2.0)
     z = rep.points[0].axis("z")
     assert math.isnan(z.a_w_rel_std) and z.a_w > 0
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda s: settling_time(s, decay=1.5), "decay: must be < 1"),
+    (lambda s: settling_time(s, decay=0.0), "decay: must be a finite number > 0"),
+    (lambda s: settling_time(s, weightings=("Wz",)), "weightings: expected names of"),
+    (lambda s: gaussian_vdv(1.0, -1.0), "duration: must be a finite number >= 0"),
+    (lambda s: speed_sweep(s, iso8608("C"), speeds=20.0), "speeds: expected an iterable"),
+    (lambda s: comfort_points(s.vehicle, ["a1"]), r"got 'a1' \(text such as"),
+    (lambda s: comfort_point(s.vehicle, MassPoint(3)), r"^point: unknown added mass 'a3'"),
+    (lambda s: MassPoint(0), "point: an added mass number must be a whole number >= 1"),
+])
+def test_helpers_refuse_bad_arguments_with_input_errors(car, call, match):
+    with pytest.raises(InputError, match=match):
+        call(car[1])

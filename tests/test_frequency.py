@@ -505,3 +505,15 @@ def test_a_singular_frequency_response_is_a_computation_error_not_bad_input():
         frequency_response(free, [0.0, 1.0])
     assert not isinstance(ComputationError("x"), InputError)
     assert frequency_response(free, [1.0]).H.shape == (1, 1, 1)
+
+
+@pytest.mark.parametrize("args, match", [
+    (("low", 5.0, 10), "fmin and fmax must be numbers"),
+    ((1.0, 5.0, "ten"), "points: must be an integer >= 2, got 'ten'"),
+    ((1.0, 5.0, 2.5), "points"),
+    ((1.0, 5.0, True), "points"),
+])
+def test_bad_grid_arguments_are_input_errors(args, match):
+    with pytest.raises(InputError, match=match):
+        frequency_grid(*args)
+    assert frequency_grid(1.0, 5.0, 3.0).size == 3  # a whole float is a count

@@ -466,3 +466,19 @@ def test_track_width_of_a_vehicle():
 def test_iso8608_numbers_are_checked_as_numbers():
     with pytest.raises(InputError, match="iso8608 n_min: must be a number"):
         iso8608("A", n_min="low")
+
+
+@pytest.mark.parametrize("make, match", [
+    (lambda: Bump(0.05, 0.0), r"^Bump.length: must be a finite number > 0 \(m\), got 0.0"),
+    (lambda: Bump(-0.05, 0.5), r"^Bump.peak: must be a finite number > 0"),
+    (lambda: Pothole(0.04, float("nan")), r"^Pothole.length"),
+    (lambda: Sine(0.01, -4.0), r"^Sine.wavelength"),
+    (lambda: Ramp(float("inf"), 1.0), r"^Ramp.step: must be a finite number"),
+    (lambda: Bump(0.05, 0.5, start="here"), r"^Bump.start: must be a number"),
+    (lambda: iso8608("A", seed=-1), "iso8608 seed: must be a whole number >= 0"),
+    (lambda: isotropic_coherence([0.1], 0.0), r"^track_width: must be > 0"),
+])
+def test_shapes_check_their_parameters_where_they_are_made(make, match):
+    """A shape made in Python gets the same rules as --road: an error, not a nan road."""
+    with pytest.raises(InputError, match=match):
+        make()

@@ -80,7 +80,11 @@ def speed_sweep(system, road, *, vehicle=None, speeds: Iterable[float], **option
         As :func:`comfort_report` (``method``, ``duration``, ``points``, ...).
     """
     vehicle = report_vehicle(system, vehicle)
-    vs = np.array([positive("speed", s) for s in speeds], dtype=float)
+    try:
+        vs = np.array([positive("speed", s) for s in speeds], dtype=float)
+    except TypeError:
+        raise InputError(f"speeds: expected an iterable of speeds in m/s, got {speeds!r}") \
+            from None
     if vs.size == 0:
         raise InputError("speeds: at least one speed is needed")
     system = report_system(system, vehicle)

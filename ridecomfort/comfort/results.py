@@ -301,7 +301,14 @@ def gaussian_vdv(a_w: float, duration: float) -> float:
     -------
     float, m/s^1.75
     """
-    return float(_VDV_GAUSSIAN * a_w * duration ** 0.25)
+    a_w = float(a_w)
+    try:
+        T = float(duration)
+    except (TypeError, ValueError):
+        raise InputError(f"duration: must be a number >= 0 (s), got {duration!r}") from None
+    if not (math.isfinite(T) and T >= 0):
+        raise InputError(f"duration: must be a finite number >= 0 (s), got {duration!r}")
+    return float(_VDV_GAUSSIAN * a_w * T ** 0.25)
 
 
 def effective_bandwidth(freqs_hz, psd) -> np.ndarray:

@@ -99,6 +99,13 @@ def settling_time(system, *, weightings: Sequence[str] = ("Wk",),
     decay : float
         In (0, 1); default :data:`SETTLE_DECAY`.
     """
+    decay = positive("decay", decay)
+    if not decay < 1.0:
+        raise InputError(f"decay: must be < 1 (a relative amplitude), got {decay!r}")
+    unknown = [w for w in weightings if w not in WEIGHTINGS]
+    if unknown:
+        raise InputError(f"weightings: expected names of {', '.join(WEIGHTINGS)}, got "
+                         f"{unknown[0]!r}")
     rate = min([_system_rate(system)] + [_weighting_rate(w) for w in weightings])
     return float(math.log(1.0 / decay) / rate)
 

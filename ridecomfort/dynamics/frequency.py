@@ -168,6 +168,11 @@ def frequency_grid(fmin: float, fmax: float, points: int, *, spacing: str = "log
         At least 2.
     spacing : {"log", "linear"}
     """
+    try:
+        fmin, fmax = float(fmin), float(fmax)
+    except (TypeError, ValueError):
+        raise InputError(f"frequency grid: fmin and fmax must be numbers (Hz), got {fmin!r}, "
+                         f"{fmax!r}") from None
     if not (np.isfinite(fmin) and np.isfinite(fmax)):
         raise InputError(f"frequency grid: fmin and fmax must be finite, got {fmin}, {fmax}")
     if fmin < 0 or (spacing == "log" and fmin <= 0):
@@ -175,8 +180,10 @@ def frequency_grid(fmin: float, fmax: float, points: int, *, spacing: str = "log
         raise InputError(f"fmin: must be {rule}, got {fmin}")
     if fmin >= fmax:
         raise InputError(f"fmin: must be < fmax, got fmin={fmin}, fmax={fmax}")
-    if int(points) != points or points < 2:
-        raise InputError(f"points: must be an integer >= 2, got {points}")
+    whole = isinstance(points, int | np.integer) or (
+        isinstance(points, float | np.floating) and float(points).is_integer())
+    if isinstance(points, bool) or not whole or points < 2:
+        raise InputError(f"points: must be an integer >= 2, got {points!r}")
     if spacing == "log":
         return np.geomspace(fmin, fmax, int(points))
     if spacing == "linear":

@@ -396,6 +396,8 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     if method not in METHODS:
         raise InputError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
     speed = positive("speed", speed)
+    rtol = positive("rtol", rtol)
+    atol = None if atol is None else positive("atol", atol)
     t = time_grid(duration, dt)
     dt = float(dt)
     if getattr(system, "symbolic", False):
@@ -427,7 +429,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         from scipy.integrate import solve_ivp
 
         scale = max(float(np.max(np.abs(h))) if h.size else 0.0, 1e-3)
-        tol = 1e-3 * rtol * scale if atol is None else float(atol)
+        tol = 1e-3 * rtol * scale if atol is None else atol
 
         heights = _height_function(road, vehicle, speed)
 

@@ -217,8 +217,11 @@ def isotropic_coherence(n, track_width: float) -> np.ndarray:
     """
     from scipy.special import k1
 
+    width = finite("track_width:", track_width, unit="m")
+    if not width > 0:
+        raise InputError(f"track_width: must be > 0 (m), got {track_width!r}")
     n = _asarray(n)
-    x = 2.0 * math.pi * np.abs(n) * float(track_width)
+    x = 2.0 * math.pi * np.abs(n) * width
     out = np.ones_like(x)
     pos = x > 0
     out[pos] = x[pos] * k1(x[pos])
@@ -348,6 +351,8 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
         raise InputError(f"iso8608 n_max: must be > n_min = {n_min!r}, got {n_max!r}")
     if isinstance(lines, bool) or not isinstance(lines, int | np.integer) or lines < 1:
         raise InputError(f"iso8608 lines: must be a whole number >= 1, got {lines!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise InputError(f"iso8608 seed: must be a whole number >= 0, got {seed!r}")
     spec = Iso8608Spectrum(c, n_min, n_max, int(lines), tracks, track_width)
     dn = (spec.n_max - spec.n_min) / spec.lines
     n = spec.n_min + (np.arange(spec.lines) + 0.5) * dn

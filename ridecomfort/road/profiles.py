@@ -25,11 +25,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..model.validate import finite, positive
+
 __all__ = ["Profile", "Flat", "Bump", "Pothole", "Sine", "Ramp", "SumProfile"]
 
 
 def _asarray(s) -> np.ndarray:
     return np.asarray(s, dtype=float)
+
+
+def _check(profile, positives: tuple[str, ...], finites: tuple[str, ...]) -> None:
+    """Validate a shape's parameters where it is made: ``Bump.length: must be ... > 0 (m)``."""
+    name = type(profile).__name__
+    for key in positives:
+        object.__setattr__(profile, key, positive(f"{name}.{key}", getattr(profile, key),
+                                                  unit="m"))
+    for key in finites:
+        object.__setattr__(profile, key, finite(f"{name}.{key}:", getattr(profile, key),
+                                                unit="m"))
 
 
 # -- profiles of one track -----------------------------------------------------
@@ -117,6 +130,9 @@ class Bump(Profile):
     length: float
     start: float = 0.0
 
+    def __post_init__(self):
+        _check(self, ('peak', 'length'), ('start',))
+
     def height(self, s) -> np.ndarray:
         return _cosine_bump(s, self.peak, self.length, self.start)[0]
 
@@ -142,6 +158,9 @@ class Pothole(Profile):
     length: float
     start: float = 0.0
 
+    def __post_init__(self):
+        _check(self, ('depth', 'length'), ('start',))
+
     def height(self, s) -> np.ndarray:
         return _cosine_bump(s, -self.depth, self.length, self.start)[0]
 
@@ -166,6 +185,9 @@ class Sine(Profile):
     amplitude: float
     wavelength: float
     start: float = 0.0
+
+    def __post_init__(self):
+        _check(self, ('wavelength',), ('amplitude', 'start'))
 
     def height(self, s) -> np.ndarray:
         s = _asarray(s)
@@ -195,6 +217,9 @@ class Ramp(Profile):
     step: float
     length: float
     start: float = 0.0
+
+    def __post_init__(self):
+        _check(self, ('length',), ('step', 'start'))
 
     def height(self, s) -> np.ndarray:
         s = _asarray(s)
