@@ -301,14 +301,8 @@ def gaussian_vdv(a_w: float, duration: float) -> float:
     -------
     float, m/s^1.75
     """
-    a_w = float(a_w)
-    try:
-        T = float(duration)
-    except (TypeError, ValueError):
-        raise InputError(f"duration: must be a number >= 0 (s), got {duration!r}") from None
-    if not (math.isfinite(T) and T >= 0):
-        raise InputError(f"duration: must be a finite number >= 0 (s), got {duration!r}")
-    return float(_VDV_GAUSSIAN * a_w * T ** 0.25)
+    T = nonnegative("duration", duration, unit="s")
+    return float(_VDV_GAUSSIAN * float(a_w) * T ** 0.25)
 
 
 def effective_bandwidth(freqs_hz, psd) -> np.ndarray:
@@ -335,6 +329,17 @@ def effective_bandwidth(freqs_hz, psd) -> np.ndarray:
     den = trapezoid(S * S, f, axis=0)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(den > 0, num / np.where(den > 0, den, 1.0), np.nan)
+
+
+def nonnegative(where: str, value, *, unit: str) -> float:
+    """`value` as a finite float >= 0: ``settle: must be a finite number >= 0 (s), got -1``."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: must be a number >= 0 ({unit}), got {value!r}") from None
+    if not (math.isfinite(v) and v >= 0):
+        raise InputError(f"{where}: must be a finite number >= 0 ({unit}), got {value!r}")
+    return v
 
 
 def point_figures(point: ComfortPoint, values: dict, units: dict) -> PointComfort:

@@ -39,6 +39,7 @@ from .results import (
     TimeRecord,
     channel_units,
     effective_bandwidth,
+    nonnegative,
     point_figures,
     report_system,
     report_vehicle,
@@ -187,12 +188,7 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         settle = 0.0 if start is None else start + settling_time(
             system, weightings=tuple(dict.fromkeys(weightings.values())))
     else:
-        try:
-            settle = float(settle)
-        except (TypeError, ValueError):
-            raise InputError(f"settle: must be a number >= 0 (s), got {settle!r}") from None
-        if not (math.isfinite(settle) and settle >= 0):
-            raise InputError(f"settle: must be a finite number >= 0 (s), got {settle!r}")
+        settle = nonnegative("settle", settle, unit="s")
     n0 = int(round(settle / step))
     n = int(round(T / step))
     settle = n0 * step
