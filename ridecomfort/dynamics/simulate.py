@@ -1,14 +1,16 @@
 """Time response of ``M q'' + B q' + C q = Kh h + Bh h'`` to a road at constant speed.
 
 The road heights under the wheels, h(t), come from :func:`ridecomfort.road.wheel_inputs`
-(wheelbase delay of CONTRACT.md section 8).  The equations are integrated in the
-state ``x = [q; u]`` with ``u = q' - M^-1 Bh h``, which removes h' from the
-right-hand side (h need only be continuous):
+(wheelbase delay of CONTRACT.md section 8).  The equations are the paper's
+state form (eq. 3, :func:`ridecomfort.dynamics.statespace.state_form`) in
+the shifted state ``x = [u; q]``, ``u = q' - M^-1 Bh h``
+(:meth:`~ridecomfort.dynamics.statespace.StateForm.rate_free`), which removes
+h' from the right-hand side (h need only be continuous):
 
+    u' = -M^-1 B u - M^-1 C q + M^-1 (Kh - B M^-1 Bh) h
     q' = u + M^-1 Bh h
-    u' = -M^-1 C q - M^-1 B u + M^-1 (Kh - B M^-1 Bh) h
 
-that is ``x' = A x + E h``.  Methods:
+that is ``x' = A x + E h`` with ``A = -L``.  Methods:
 
 ``exact`` (default)
     Exact discretisation of this linear time-invariant system for the input
@@ -49,17 +51,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..exceptions import InputError
+from ..exceptions import ComputationError, InputError
 from ..model.validate import positive
 from ..road import Road, wheel_inputs, wheel_offsets, wheel_tracks
-from .channels import channel_matrices, derived_channels, dof_channels
+from .channels import Channel, channel_matrices, derived_channels, dof_channels
 from .fit import vehicle_of
+from .statespace import state_form
 
-__all__ = ["Response", "simulate", "METHODS", "time_grid"]
+__all__ = ["Response", "simulate", "METHODS", "SAMPLE_INTERVAL", "time_grid"]
 
 #: Integration methods of :func:`simulate`.
 METHODS = ("exact", "rk45", "dop853")
 _IVP = {"rk45": "RK45", "dop853": "DOP853"}
+#: Default sample interval of :func:`simulate`, s (1 kHz).
+SAMPLE_INTERVAL = 0.001
 #: Most samples one call may produce (memory guard).
 MAX_SAMPLES = 20_000_000
 
@@ -102,13 +107,25 @@ class Response:
     method: str
     speed: float
 
-    def channel(self, name: str) -> np.ndarray:
+    def channel(self, name: str | Channel) -> np.ndarray:
         """One series by name: a derived channel, a coordinate, ``<dof>:vel``, ``<dof>:acc``.
+
+        Parameters
+        ----------
+        name : str or Channel
+            A :class:`~ridecomfort.dynamics.channels.Channel` is looked up by
+            its name, ``str(channel)``.
 
         Returns
         -------
         ndarray, shape (n_t,)
+
+        Raises
+        ------
+        InputError
+            No such channel or coordinate.
         """
+        name = str(name)
         if name in self.channels:
             return self.values[self.channels.index(name)]
         head, _, q = name.partition(":")
@@ -117,8 +134,8 @@ class Response:
             series = {"": self.q, "disp": self.q, "vel": self.qd, "acc": self.qdd}.get(q)
             if series is not None:
                 return series[i]
-        raise KeyError(f"response: no channel {name!r}; it has {', '.join(self.channels)} and "
-                       f"the coordinates {', '.join(self.dof)} with :vel and :acc")
+        raise InputError(f"response: no channel {name!r}; it has {', '.join(self.channels)} and "
+                         f"the coordinates {', '.join(self.dof)} with :vel and :acc")
 
     def columns(self) -> tuple[tuple[str, ...], np.ndarray]:
         """The CSV layout: names and data shaped (n_columns, n_t).
@@ -148,24 +165,6 @@ def time_grid(duration: float, dt: float) -> np.ndarray:
     return dt * np.arange(n + 1)
 
 
-def _state_form(system):
-    M = np.asarray(system.M, dtype=float)
-    B = np.asarray(system.B, dtype=float)
-    C = np.asarray(system.C, dtype=float)
-    Kh = np.asarray(system.Kh, dtype=float)
-    Bh = np.asarray(system.Bh, dtype=float)
-    nd = M.shape[0]
-    try:
-        Minv = np.linalg.inv(M)
-    except np.linalg.LinAlgError:
-        raise InputError("simulate: the inertia matrix M is singular") from None
-    MB, MC = Minv @ B, Minv @ C
-    Mbh = Minv @ Bh
-    A = np.block([[np.zeros((nd, nd)), np.eye(nd)], [-MC, -MB]])
-    E = np.vstack([Mbh, Minv @ (Kh - B @ Mbh)])
-    return M, B, C, Kh, Bh, Minv, A, E
-
-
 #: Padé [13/13] coefficients b_0 ... b_13 and the largest 1-norm theta_13 for which
 #: it meets double precision (Higham 2005, Table 2.3 and eq. 2.3).
 _PADE13 = (64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
@@ -181,13 +180,33 @@ def _expm(X: np.ndarray) -> np.ndarray:
     matrix exponential revisited", SIAM J. Matrix Anal. Appl. 26(4), 2005,
     pp. 1179-1193 (Algorithm 2.3, degree 13 only), after balancing
     (:func:`_balance`: the squarings follow the balanced norm, which keeps a
-    stiff hold matrix accurate), with numpy's products.  It is here, not
-    ``scipy.linalg.expm``, because numpy and scipy link separate OpenBLAS
-    builds with separate thread pools: alternating between them, as a
-    simulation does (scipy's exponential, numpy's products), made
-    ``simulate`` 2 to 10 times slower on a 2-core machine (measured in
-    ``benchmarks/``).  The tests check it against exact exponentials, a
-    40-digit one of a stiff hold matrix, and scipy's.
+    stiff hold matrix accurate), with numpy's products.  The tests check it
+    against exact exponentials, a 40-digit one of a stiff hold matrix, and
+    scipy's.
+
+    It is here, not ``scipy.linalg.expm``, because numpy and scipy link
+    separate OpenBLAS builds with separate thread pools, and a simulation
+    alternates between them (the exponential, then numpy's products).
+    ``python -m benchmarks.expm`` measures ``simulate`` called 10 times
+    back to back (a bump, 2 s at 1 kHz) with each exponential, side by side;
+    three runs on 2 cores shared with other work (load 3 to 5, spreads of
+    40-500 %), ``benchmarks/results/2026-12-15-expm.txt``:
+
+    - default thread pools (what a caller gets): scipy's made ``simulate``
+      slower in 8 of 9 cases, 1.6-5.5x at 23 and 35 DOF, 2.1-3.4x at 11 DOF
+      in two runs (0.89x, i.e. faster, in the quietest one);
+    - under ``threadpoolctl.threadpool_limits(1)`` around the loop, scipy's
+      is faster in every case: ``simulate`` 1.1-2.1x, the exponential alone
+      (54 to 102 square) 1.6-4.6x; and ``simulate`` itself is then 1.8-6.6x
+      faster at 23-35 DOF than on the default pools;
+    - scipy's with the pools held at one thread for its own call only
+      (threadpoolctl, 13 us per call) is about as fast as this one
+      (0.44-1.7x of its time).
+
+    So the gain is real for the default configuration (from 11 DOF up), not
+    under a thread limit; the alternative that would serve both needs
+    threadpoolctl at run time, and on a loaded machine the larger gain is
+    to limit the BLAS threads of the whole simulation.
     """
     X, scale = _balance(X)
     b = _PADE13
@@ -332,8 +351,8 @@ def _height_function(road: Road, vehicle, speed: float):
 
 
 def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
-             dt: float = 0.001, method: str = "exact",
-             channels: Iterable[str] | None = None,
+             dt: float = SAMPLE_INTERVAL, method: str = "exact",
+             channels: Iterable[Channel | str] | None = None,
              rtol: float = 1e-9, atol: float | None = None) -> Response:
     """Response of a vehicle driving over `road` at constant `speed`, from rest.
 
@@ -352,12 +371,13 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         and wheel sides (tracks), wheel positions for the channels.  Default:
         ``system.vehicle``, the description the system was built from.
     dt : float, s, optional
-        Sample interval (default 0.001 s).
+        Sample interval (default :data:`SAMPLE_INTERVAL`, 0.001 s).
     method : {"exact", "rk45", "dop853"}, optional
         Module docstring.  Default ``"exact"``.
-    channels : iterable of str, optional
-        Derived channels (:mod:`ridecomfort.dynamics.channels`); default the travel
-        and tire force of every wheel.
+    channels : iterable of Channel or str, optional
+        Derived channels: :class:`~ridecomfort.dynamics.channels.Channel`
+        values or their names (:mod:`ridecomfort.dynamics.channels`); default
+        the travel and tire force of every wheel.
     rtol, atol : float, optional
         Tolerances of the Runge-Kutta methods; `atol` defaults to
         ``1e-3 * rtol`` times the largest road height (at least 1 mm).
@@ -376,6 +396,8 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     if method not in METHODS:
         raise InputError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
     speed = positive("speed", speed)
+    rtol = positive("rtol", rtol)
+    atol = None if atol is None else positive("atol", atol)
     t = time_grid(duration, dt)
     dt = float(dt)
     if getattr(system, "symbolic", False):
@@ -383,13 +405,17 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     vehicle = vehicle_of(system, vehicle, where="simulate")
     names = tuple(derived_channels(system, vehicle) if channels is None else channels)
     cm = channel_matrices(system, vehicle, names)
-    M, B, C, Kh, Bh, Minv, A, E = _state_form(system)
-    nd = M.shape[0]
+    form = state_form(system).rate_free()
+    A, E = form.A, form.E
+    nd = form.n_dof
+    Mbh = form.shift[:nd]               # M^-1 Bh
+    C = np.asarray(system.C, dtype=float)
+    Kh = np.asarray(system.Kh, dtype=float)
     h, hd = wheel_inputs(road, vehicle, speed, t)
 
     def equilibrium(hc: np.ndarray) -> np.ndarray:
-        """The state at rest on a road held at heights hc: q = C^-1 Kh hc, u = -M^-1 Bh hc."""
-        return np.concatenate([np.linalg.solve(C, Kh @ hc), -E[:nd] @ hc])
+        """The state at rest on a road held at heights hc: u = -M^-1 Bh hc, q = C^-1 Kh hc."""
+        return np.concatenate([-Mbh @ hc, np.linalg.solve(C, Kh @ hc)])
 
     try:
         x0 = equilibrium(h[:, 0])
@@ -403,7 +429,7 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         from scipy.integrate import solve_ivp
 
         scale = max(float(np.max(np.abs(h))) if h.size else 0.0, 1e-3)
-        tol = 1e-3 * rtol * scale if atol is None else float(atol)
+        tol = 1e-3 * rtol * scale if atol is None else atol
 
         heights = _height_function(road, vehicle, speed)
 
@@ -412,13 +438,13 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
 
         sol = solve_ivp(rhs, (0.0, float(t[-1])), x0, method=_IVP[method], t_eval=t,
                         rtol=rtol, atol=tol, max_step=dt)
-        if not sol.success:  # pragma: no cover - tight tolerances on a stable LTI system
-            raise InputError(f"simulate: {method} failed: {sol.message}")
+        if not sol.success:
+            raise ComputationError(f"simulate: the {method} solver failed at t = "
+                                   f"{float(sol.t[-1]):.6g} s: {sol.message}")
         x = sol.y
-    q = x[:nd]
-    Mbh = E[:nd]                        # M^-1 Bh
-    qd = x[nd:] + Mbh @ h
-    qdd = A[nd:] @ x + E[nd:] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
+    q = x[nd:]
+    qd = x[:nd] + Mbh @ h
+    qdd = A[:nd] @ x + E[:nd] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
     values = cm.evaluate(q, qd, qdd, h, hd)
     return Response(t=t, q=q, qd=qd, qdd=qdd, dof=tuple(system.dof), h=h, hd=hd,
                     inputs=tuple(system.inputs), channels=cm.names, values=values,

@@ -13,6 +13,11 @@ as two separate inputs, ``Y = Gh h + Ghd h'`` with ``Gh = [M^-1 Kh; 0]`` and
 ``Ghd = [M^-1 Bh; 0]``: a profile fixes both, but a state-space user must
 supply both (``h' = v dh/ds``, CONTRACT.md section 8).
 
+This is the one state form of the package: the poles (:attr:`StateForm.poles`)
+serve the modes and the comfort report's settling time, and the time
+response uses the same equations in a shifted state without h' in the input
+(:meth:`StateForm.rate_free`, :class:`RateFreeForm`, which says why).
+
 :func:`to_statespace` gives the same system as :class:`scipy.signal.StateSpace`
 ``x' = A x + B u``, ``z = C x + D u`` with ``A = -L``, ``u = [h; h']`` and the
 outputs the caller chooses: DOF displacements (``"body.z"``), velocities
@@ -25,6 +30,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -32,7 +38,7 @@ import numpy as np
 from ..exceptions import InputError
 from ..model.system import LinearSystem
 
-__all__ = ["StateForm", "state_form", "to_statespace", "output_map"]
+__all__ = ["StateForm", "RateFreeForm", "state_form", "to_statespace", "output_map"]
 
 #: Output groups: every DOF's displacement, velocity or acceleration.
 _GROUPS = {"displacement": "", "velocity": "vel", "acceleration": "acc"}
@@ -91,6 +97,68 @@ class StateForm:
         """
         return self.Gh @ h + self.Ghd @ hdot - self.L @ y
 
+    @cached_property
+    def poles(self) -> np.ndarray:
+        """The eigenvalues of ``-L`` (paper eq. 3, CONTRACT.md section 7), 1/s, complex.
+
+        The poles of the system: :func:`ridecomfort.dynamics.modes.modes`
+        takes its damped modes from them (with the eigenvectors), the
+        comfort report its settling time (the slowest ``-Re``).  Shape
+        (2 n_dof,), in LAPACK's order.
+        """
+        return np.linalg.eigvals(self.A)
+
+    def rate_free(self) -> RateFreeForm:
+        """The same equations with the road rate h' moved out of the input (for simulation).
+
+        Returns
+        -------
+        RateFreeForm
+            ``x' = A x + E h`` in ``x = y - Ghd h``.
+        """
+        return RateFreeForm(A=self.A, E=self.Gh - self.L @ self.Ghd, shift=self.Ghd)
+
+
+@dataclass(frozen=True, eq=False)
+class RateFreeForm:
+    """Eq. (3) in a shifted state without h' in the input: ``x' = A x + E h``.
+
+    With ``x = y - Ghd h`` (``y = [q'; q]`` of :class:`StateForm`), the
+    input rate cancels: ``x' = y' - Ghd h' = -L y + Gh h = -L x + (Gh - L Ghd) h``,
+    so
+
+        A = -L,    E = Gh - L Ghd = [M^-1 (Kh - B M^-1 Bh); M^-1 Bh],
+        x = [q' - M^-1 Bh h; q].
+
+    The matrix is the paper's own (same poles); only the state is shifted.
+    Why a time response wants this form: the road enters through its
+    height alone, so h(t) need only be continuous (a measured profile
+    interpolated linearly has a slope that jumps, which in eq. (3) is a
+    jump of the forcing ``Ghd h'``), the exact discretisation of
+    :mod:`ridecomfort.dynamics.simulate` holds one polynomial of h between
+    samples instead of h and a separate h', and a Runge-Kutta solver sees a
+    continuous right-hand side.  Back: ``y = x + Ghd h``, and
+    ``q'' = A[:n] x + E[:n] h + M^-1 Bh h'`` (the upper half of ``x'`` plus
+    the shift's rate).
+
+    Attributes
+    ----------
+    A : ndarray, shape (2 n_dof, 2 n_dof), 1/s and 1/s²
+        ``-L``.
+    E : ndarray, shape (2 n_dof, n_inputs)
+        ``Gh - L Ghd``.
+    shift : ndarray, shape (2 n_dof, n_inputs), 1/s
+        ``Ghd = [M^-1 Bh; 0]``: ``x = y - shift h``.
+    """
+
+    A: np.ndarray
+    E: np.ndarray
+    shift: np.ndarray
+
+    @property
+    def n_dof(self) -> int:
+        return self.A.shape[0] // 2
+
 
 def _numeric(system: LinearSystem) -> LinearSystem:
     if system.symbolic:
@@ -135,7 +203,9 @@ def _is_channel(obj: Any) -> bool:
 
 
 def _expand_outputs(dof: Sequence[str], outputs: Any) -> list[Any]:
-    if isinstance(outputs, str) or _is_channel(outputs):
+    from .channels import Channel
+
+    if isinstance(outputs, str | Channel) or _is_channel(outputs):
         outputs = [outputs]
     out: list[Any] = []
     for item in outputs:
@@ -156,8 +226,9 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     ----------
     system : LinearSystem
         Numeric.
-    outputs : str, channel, or sequence of them
-        Channel names of :mod:`ridecomfort.dynamics.channels`: ``"body.z"``
+    outputs : str, Channel, channel matrices, or a sequence of them
+        :class:`~ridecomfort.dynamics.channels.Channel` values or their
+        names (:mod:`ridecomfort.dynamics.channels`): ``"body.z"``
         (displacement, m or rad), ``"body.z:vel"``, ``"body.z:acc"``,
         ``"body@x=1.2,y=0.4:acc"``, ``"w1L:travel"``, ``"w1L:tire_force"``;
         the groups ``"displacement"``, ``"velocity"``, ``"acceleration"`` for
@@ -173,7 +244,7 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     ridecomfort.dynamics.channels.ChannelMatrices
         All outputs stacked, in the order given.
     """
-    from .channels import ChannelMatrices, channel_matrices
+    from .channels import Channel, ChannelMatrices, channel_matrices
 
     dof = tuple(system.dof)
     n_dof, n_in = len(dof), len(system.inputs)
@@ -184,16 +255,17 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     k = 0
     while k < len(items):
         item = items[k]
-        if isinstance(item, str):  # a run of names, resolved together by channels.py
+        if isinstance(item, str | Channel):  # a run of channels, resolved together
             run = []
-            while k < len(items) and isinstance(items[k], str):
+            while k < len(items) and isinstance(items[k], str | Channel):
                 run.append(items[k])
                 k += 1
             item = channel_matrices(system, vehicle, run)
         elif _is_channel(item):
             k += 1
         else:
-            raise InputError(f"outputs: expected a channel name or a channel, got {item!r}")
+            raise InputError(f"outputs: expected a channel name or a channel (a Channel, or "
+                             f"channel matrices), got {item!r}")
         mats = [np.atleast_2d(np.asarray(getattr(item, a), dtype=float))
                 for a in ("Cq", "Cv", "Ca", "Dh", "Dhd")]
         count = mats[0].shape[0]
