@@ -20,7 +20,7 @@ __all__ = [
 
 
 class RideComfortError(Exception):
-    """Base class of the errors raised for bad input."""
+    """Base class of the errors ridecomfort raises (bad input, or a computation that failed)."""
 
 
 class VehicleSpecError(RideComfortError, ValueError):
@@ -50,10 +50,13 @@ class FormulaError(InputError):
 
 
 class ComputationError(RideComfortError, RuntimeError):
-    """A computation failed on valid input (a singular solve, a non-finite result).
+    """A computation that failed on input that was valid: not the caller's mistake.
 
-    Not the user's mistake: the message says so and asks for a report.  The
-    command line prints it on one line and exits with status 1.
+    A singular dynamic stiffness at a frequency of a frequency response, an
+    ODE solver that stops, an integral that does not converge.  The message
+    says where and what failed (``frequency response: C - w^2 M + i w B is
+    singular at ...``).  The command line prints it on one line, asking for a
+    report, and exits with status 1.
     """
 
 
