@@ -14,6 +14,8 @@ __all__ = [
     "InputError",
     "FormulaError",
     "ComputationError",
+    "RideComfortWarning",
+    "LiftOffWarning",
 ]
 
 
@@ -53,5 +55,14 @@ class ComputationError(RideComfortError, RuntimeError):
     A singular dynamic stiffness at a frequency of a frequency response, an
     ODE solver that stops, an integral that does not converge.  The message
     says where and what failed (``frequency response: C - w^2 M + i w B is
-    singular at ...``).
+    singular at ...``).  The command line prints it on one line, asking for a
+    report, and exits with status 1.
     """
+
+
+class RideComfortWarning(UserWarning):
+    """Base class of the warnings ridecomfort issues for recoverable conditions."""
+
+
+class LiftOffWarning(RideComfortWarning):
+    """A wheel's total tire force goes below zero: the linear model holds it on the road."""
