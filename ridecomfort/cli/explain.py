@@ -14,6 +14,13 @@ examples:
   ridecomfort explain --block c22 --block c32        # only these submatrices
   ridecomfort explain car.toml --format markdown > car.md
   ridecomfort explain --example half-car --format latex
+  ridecomfort explain car.toml --format html -o car.html
+  ridecomfort explain --example truck-8-wheel --format html -o truck.html
+
+--format html writes one self-contained page (no network needed to view it):
+the block layout, the grids of M, B, C to scale, every member traced to its
+element, and the cross-check entry by entry (numeric, and symbolic for vehicles
+of modest size). Without -o it goes to standard output.
 """
 
 
@@ -30,7 +37,9 @@ def register(sub) -> None:
                    help="show only this submatrix (c22, m11, b32, ...); repeatable")
     p.add_argument("--method", choices=("formal", "lagrange"), default="formal",
                    help="whose matrices: the block assembly (default) or the energy derivation")
-    add_format_argument(p, ("text", "markdown", "latex"))
+    add_format_argument(p, ("text", "markdown", "latex", "html"))
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the output to FILE instead of standard output")
     p.set_defaults(run=run)
 
 
@@ -39,10 +48,20 @@ def run(args: argparse.Namespace) -> int:
 
     vehicle = load_vehicle(args)
     ex = explain(vehicle, method=args.method, only=args.block)
-    if args.format == "markdown":
-        sys.stdout.write(ex.to_markdown())
+    if args.format == "html":
+        from ..teaching.html import explain_page
+
+        text = explain_page(ex)
+    elif args.format == "markdown":
+        text = ex.to_markdown()
     elif args.format == "latex":
-        sys.stdout.write(ex.to_latex())
+        text = ex.to_latex()
     else:
-        sys.stdout.write(ex.to_text())
+        text = ex.to_text()
+    if args.output:
+        from ..teaching.html import save
+
+        save(text, args.output)
+    else:
+        sys.stdout.write(text)
     return 0

@@ -15,10 +15,16 @@ examples:
   ridecomfort induction --kind multi_point           # [c11] is no longer diagonal: COND
   ridecomfort induction --model plane                # p = 2: [c22] is 2 x 2
   ridecomfort induction --unsprung yes --format json
+  ridecomfort induction --format html -o induction.html   # a page for the lecture
 
 The route: added masses first (at the smallest axle count), then, with
 --unsprung both, the unsprung masses, then one axle at a time; axles are
 listed in the paper's order 1, 3, 2, 4.
+
+--format html writes one self-contained page (no network needed to view it):
+a step selector, the block grids of C, M, B (and Kh, Bh) to scale with the
+new and growing blocks highlighted, every member's formula and element, and
+the claims with their verdicts. Without -o it goes to standard output.
 
 exit status: 0 every claim that should hold holds (PASS, or COND where its
 condition is not met), 1 a claim fails, 2 bad input.
@@ -72,7 +78,9 @@ def register(sub) -> None:
     p.add_argument("--brief", action="store_true",
                    help="text: per step only which blocks change and the claims that are not "
                    "PASS (COND, FAIL), with the counts")
-    add_format_argument(p, ("text", "markdown", "latex", "json"))
+    add_format_argument(p, ("text", "markdown", "latex", "json", "html"))
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="write the output to FILE instead of standard output")
     p.set_defaults(run=run)
 
 
@@ -81,12 +89,22 @@ def run(args: argparse.Namespace) -> int:
 
     report = walk(axles=args.axles, added=args.added, kind=args.kind, unsprung=args.unsprung,
                   model=args.model)
-    if args.format == "json":
-        sys.stdout.write(report.to_json() + "\n")
+    if args.format == "html":
+        from ..teaching.html import induction_page
+
+        text = induction_page(report)
+    elif args.format == "json":
+        text = report.to_json() + "\n"
     elif args.format == "markdown":
-        sys.stdout.write(report.to_markdown())
+        text = report.to_markdown()
     elif args.format == "latex":
-        sys.stdout.write(report.to_latex())
+        text = report.to_latex()
     else:
-        sys.stdout.write(report.to_text(brief=args.brief))
+        text = report.to_text(brief=args.brief)
+    if args.output:
+        from ..teaching.html import save
+
+        save(text, args.output)
+    else:
+        sys.stdout.write(text)
     return 0 if report.ok else 1
