@@ -417,6 +417,26 @@ def test_induction_page_shows_a_failed_claim(default_walk):
     assert "1 FAIL" in page.elements[0].text
 
 
+def test_induction_page_a_member_that_becomes_zero(default_walk):
+    """A member of C that becomes 0 (planted) is drawn on both sides of the diagonal,
+    linked to the change that says what it was."""
+    from ridecomfort.induction import Change
+
+    s = default_walk.steps[2]
+    lost = Change("C", "c11", "a1.z", "a2.z", "loses", -c1, c1)
+    report = replace(default_walk, steps=(*default_walk.steps[:2],
+                                          replace(s, changes=(*s.changes, lost)),
+                                          *default_walk.steps[3:]))
+    page = check_induction_page(report, induction_page(report))
+    cells = grid_cells(page, "s3-C")
+    i, j = s.derived.dof.index("a1.z"), s.derived.dof.index("a2.z")
+    assert cells[i, j].attrs["href"] == cells[j, i].attrs["href"]
+    assert cells[i, j].text == cells[j, i].text == "○"
+    item = page.by_id[cells[i, j].attrs["href"][1:]]
+    assert "C[a1.z, a2.z] = 0 (was" in item.text and plain(formula_html(c1)) in item.text
+    assert block_state(page, 3, "C", "c11") == "grows"   # seat 2 adds its row and column
+
+
 # -- the explain page ---------------------------------------------------------------------------
 
 
@@ -820,6 +840,13 @@ def test_induction_page_in_the_browser(browser, pages, default_walk):
     assert focus == ["solid", "3px"]
     b.key("Tab", 9)
     assert b.js("document.activeElement.id") == "all-steps"
+    # a link into another step (the claims table) selects that step and shows the target
+    b.js("location.hash = '#s2-claim-sizes'")
+    time.sleep(0.05)
+    seen = b.js("(function(){var r=document.getElementById('s2-claim-sizes')"
+                ".getBoundingClientRect();return [location.hash, r.height > 0, r.top >= 0, "
+                "r.top < innerHeight];})()")
+    assert seen == ["#step=2", True, True, True]
     # a grid: the arrow keys move from entry to entry, the details follow the focus
     b.js("location.hash = '#step=6'")
     time.sleep(0.05)

@@ -566,11 +566,22 @@ _JS = """\
       if (t) { e.target.tabIndex = -1; t.tabIndex = 0; t.focus(); }
     });
   });
-  window.addEventListener("hashchange", function () {
-    var k = stepOf(location.hash);
+  function reveal(hash) {
+    var k = stepOf(hash);
     if (k && k !== current) { select(k); }
-  });
-  select(stepOf(location.hash) || 1);
+    var t = /^#step[=-]/.test(hash) || hash.length < 2 ? null :
+      d.getElementById(decodeURIComponent(hash.slice(1)));
+    if (t) {
+      for (var p = t.parentNode; p && p !== d.body; p = p.parentNode) {
+        if (p.tagName === "DETAILS") { p.open = true; }
+      }
+      t.scrollIntoView();
+    }
+  }
+  window.addEventListener("hashchange", function () { reveal(location.hash); });
+  var start = location.hash;
+  select(stepOf(start) || 1);
+  if (start) { reveal(start); }
 }());
 """
 
@@ -1018,8 +1029,8 @@ def _step_matrix(s: Any, previous: Any, mat: str, table: Mapping, mod: Any,
             where = f"{mat}[{rows[i]}, {cols[j]}]"
             state = ch.kind if ch is not None else "member"
             ident = f"{pre}-{mat}-{i}-{j}"
-            if x == 0:
-                ident = f"{pre}-d{mat}-{i}-{j}"
+            if x == 0:     # linked to the change, listed at its own (row, col)
+                ident = _lost_id(pre, mat, rows.index(ch.row), cols.index(ch.col))
                 cells[i, j] = _Cell("loses", f"{where}, block [{block}]: becomes 0",
                                     f"{where} = 0 (was {ch.old})", f"#{ident}")
                 continue
@@ -1039,6 +1050,11 @@ def _step_matrix(s: Any, previous: Any, mat: str, table: Mapping, mod: Any,
                  row_sizes=_sizes(sysn), col_sizes=_sizes(sysn) if square else None,
                  cells=cells, block_state=states, caption=caption)
     return grid, items
+
+
+def _lost_id(pre: str, mat: str, i: int, j: int) -> str:
+    """The id of the change that makes entry (i, j) of `mat` 0."""
+    return f"{pre}-d{mat}-{i}-{j}"
 
 
 def _changes_html(s: Any, table: Mapping, mod: Any, pre: str) -> str:
@@ -1063,7 +1079,7 @@ def _changes_html(s: Any, table: Mapping, mod: Any, pre: str) -> str:
         for c in chs:
             where = f"{c.matrix}[{c.row}, {c.col}]"
             if c.kind == "loses":
-                ident = f' id="{pre}-d{mat}-{sysn.dof.index(c.row)}-{cols.index(c.col)}"' \
+                ident = f' id="{_lost_id(pre, mat, sysn.dof.index(c.row), cols.index(c.col))}"' \
                     if c.row in sysn.dof and c.col in cols else ""
                 out.append(f'<li{ident}><span class="where">{_esc(where)}</span> = 0 '
                            f"(was {_math(c.old)}){_tag('loses', 'becomes 0')}</li>")
