@@ -3,8 +3,9 @@
 Structural tests parse the pages with :mod:`html.parser` and check that every
 member of every block, every change and every claim is on the page, that the
 markup nests validly with unique ids, and that nothing refers outside the
-file.  Browser tests run Debian's ``chromium`` (installed in CI by
-``.ci/install-browser``; skipped with the reason when it is missing) through
+file.  Browser tests run Debian's ``chromium`` (installed by
+``.ci/install-browser``; skipped with the reason when it is missing, except
+in CI, where a missing browser is a failure) through
 the DevTools protocol over ``--remote-debugging-pipe``: a screenshot per page
 checked for content and for the highlighted blocks where the page's layout
 puts them, the step selector driven by real key and mouse events, and
@@ -56,9 +57,16 @@ EXPLAINED = "paper-4-wheel"      # the example whose explain page docs/ keeps
 UPDATE = "docs/ is stale: run 'python tests/test_teaching_html.py --update'"
 SCREENSHOT_KEY = "ridecomfort-page-sha256"
 CHROMIUM = shutil.which("chromium")
-needs_browser = pytest.mark.skipif(
-    CHROMIUM is None, reason="chromium is not installed (.ci/install-browser installs it "
-    "with apt-get)")
+NO_BROWSER = "chromium is not installed (.ci/install-browser installs it with apt-get)"
+
+
+def require_browser() -> None:
+    """Skip without chromium; in CI (CI set) fail instead, so the browser tests cannot be
+    skipped there unnoticed."""
+    if CHROMIUM is None:
+        if os.environ.get("CI", "").lower() not in ("", "0", "false"):
+            pytest.fail(f"{NO_BROWSER}: .ci/run must call it before the tests")
+        pytest.skip(NO_BROWSER)
 
 # -- parsing ------------------------------------------------------------------------------
 
@@ -734,8 +742,7 @@ class Browser:
 
 @pytest.fixture(scope="module")
 def browser():
-    if CHROMIUM is None:
-        pytest.skip("chromium is not installed (.ci/install-browser installs it with apt-get)")
+    require_browser()
     b = Browser()
     yield b
     b.close()
@@ -798,7 +805,6 @@ def errors(b: Browser) -> list:
                 and e["params"].get("type") == "error")]
 
 
-@needs_browser
 def test_induction_page_in_the_browser(browser, pages, default_walk):
     b = browser
     url = pages["induction"].as_uri()
@@ -884,7 +890,6 @@ def test_induction_page_in_the_browser(browser, pages, default_walk):
     assert not errors(b)
 
 
-@needs_browser
 def test_explain_page_in_the_browser(browser, pages, explained):
     b = browser
     url = pages["truck"].as_uri()
@@ -908,9 +913,9 @@ def test_explain_page_in_the_browser(browser, pages, explained):
     assert b.js("document.getElementById('inspector').hidden") is False
 
 
-@needs_browser
 def test_dump_dom_after_a_fragment(pages, tmp_path):
     """``--dump-dom`` of ``#step=3``: the script selected step 3 on load."""
+    require_browser()
     out = subprocess.run(
         [CHROMIUM, *Browser.FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--dump-dom",
          pages["induction"].as_uri() + "#step=3"],
@@ -924,7 +929,6 @@ def test_dump_dom_after_a_fragment(pages, tmp_path):
     assert "js" in page.elements[0].classes
 
 
-@needs_browser
 def test_pages_without_the_script(browser, pages):
     """Scripts disabled: every step is shown, one after the other, its grids drawn."""
     b = browser
