@@ -404,6 +404,7 @@ table.data{margin:.4rem 0;font-size:.9rem}
 table.data th,table.data td{border:1px solid var(--line);padding:.2rem .5rem;text-align:left;
 vertical-align:top}
 table.data th{background:var(--soft)}
+table.data th .muted{font-weight:400}
 table.mat td{border:1px solid #ccc;padding:.2rem .5rem;text-align:center;white-space:nowrap}
 table.mat th{font:.75rem ui-monospace,"DejaVu Sans Mono",monospace;padding:.1rem .4rem;
 color:var(--muted)}
