@@ -172,9 +172,6 @@ def check_rtol(rtol: Any) -> float:
 
 def _column(system: LinearSystem, name: str):
     """A matrix of the comparison; F as a one-column matrix."""
-    if name == "F":
-        F = system.F
-        return F.reshape(-1, 1) if isinstance(F, np.ndarray) else F
     return system.matrix(name)
 
 
@@ -237,7 +234,7 @@ def compare(formal: LinearSystem, derived: LinearSystem, *, rtol: float = DEFAUL
             fa, da = a[i, j], b[i, j]
             if display:
                 fa, da = _shown(fa, display), _shown(da, display)
-            block = f"f{formal.block_index(i)}" if name == "F" else formal.block_name(name, i, j)
+            block = formal.block_name(name, i, j)
             mismatches.append(Mismatch(name, block, formal.dof[i], cols[j], fa, da))
     total = sum(compared.values())
     return CrosscheckReport(not mismatches and total > 0, tuple(mismatches), compared,

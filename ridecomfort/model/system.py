@@ -94,9 +94,17 @@ class LinearSystem:
         return not isinstance(self.M, np.ndarray)
 
     def matrix(self, name: str):
-        """The matrix called `name` (``"M"``, ``"B"``, ``"C"``, ``"Kh"``, ``"Bh"``)."""
+        """The matrix called `name` (``"M"``, ``"B"``, ``"C"``, ``"Kh"``, ``"Bh"``, ``"F"``).
+
+        ``"F"`` gives the load vector as a one-column matrix, shape (n_dof, 1).
+        """
+        if name == "F":
+            return self.F.reshape(-1, 1) if isinstance(self.F, np.ndarray) else self.F
         if name not in _MATRICES:
-            raise KeyError(f"matrix: expected one of {', '.join(_MATRICES)}, got {name!r}")
+            from ..exceptions import InputError
+
+            raise InputError(f"matrix: expected one of {', '.join(_MATRICES)} or F, got "
+                             f"{name!r}")
         return getattr(self, name)
 
     def block_index(self, i: int) -> int:
@@ -117,11 +125,12 @@ class LinearSystem:
         """The paper's name of the submatrix holding an entry.
 
         ``C`` entries lie in ``c11`` ... ``c33`` (paper eq. 4), ``M`` in
-        ``m11`` ... (eq. 10), ``B`` in ``b11`` ...; the road matrices are
-        split by row block only: ``kh2``, ``kh3``, ``bh2``, ``bh3``.
+        ``m11`` ... (eq. 10), ``B`` in ``b11`` ...; the road matrices and the
+        load vector are split by row block only: ``kh2``, ``kh3``, ``bh2``,
+        ``bh3``, ``f1``, ``f2``, ``f3``.
         """
         i = self.block_index(row)
-        if matrix in ("Kh", "Bh"):
+        if matrix in ("Kh", "Bh", "F"):
             return f"{matrix.lower()}{i}"
         return f"{matrix.lower()}{i}{self.block_index(col)}"
 
