@@ -37,7 +37,6 @@ ACCEPTED = [
     ("(-x) ** 2", x**2),
     ("-2 ** 2", sympy.Integer(-4)),
     ("2 ** -1", sympy.Rational(1, 2)),              # unary minus on the right of **
-    ("x ** -y ** 2", x ** (-(y**2))),
     ("x * -y", -x * y),
     ("- - x", x),
     ("+x", x),
@@ -126,7 +125,8 @@ def test_symbols_mapping_is_used():
 
 
 def test_symbols_mapping_keys_are_the_allowed_names():
-    with pytest.raises(FormulaError, match=r"column 6: unknown name 'c3': expected one of a1, c1"):
+    with pytest.raises(FormulaError, match=r"column 6: unknown name 'c3': expected one of "
+                       r"a1, c1$"):
         parse_formula("c1 + c3", symbols={"c1": c1, "a1": a1})
 
 
@@ -142,12 +142,21 @@ def test_allowed_names_extend_a_mapping():
     assert got == pos + a1
 
 
-def test_allowed_names_lists_only_a_few():
+def test_allowed_names_lists_a_few_in_natural_order():
     names = [f"c{i}" for i in range(1, 40)]
     with pytest.raises(FormulaError) as info:
         parse_formula("q", allowed_names=names)
-    assert str(info.value).endswith(", ...")
-    assert str(info.value).count(",") <= 9
+    assert str(info.value).endswith(": expected one of c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, "
+                                    "c11, c12, c13, c14, c15, c16, c17, c18, c19, c20, c21, c22, "
+                                    "c23, c24, ... (39 names)")
+
+
+def test_a_typo_is_bad_input_with_the_closest_name():
+    names = ["M", "Ix", "Iy", "a1", "a2", "cc1", "cc2", "eY1", "eX1"]
+    with pytest.raises(FormulaError, match=r"^formula 'ccl\*eY1', column 1: unknown name 'ccl' "
+                       r"\(did you mean 'cc1'\?\): expected one of Ix, Iy, M, a1, a2, cc1, cc2, "
+                       r"eX1, eY1$"):
+        parse_formula("ccl*eY1", allowed_names=names)
 
 
 def test_no_names_allowed():
@@ -216,7 +225,10 @@ REFUSED = [
     ("9**9**9**9", r"column 5: exponent 387420489 is larger than 100"),
     ("2**2**2**99", r"column 5: exponent 6338\d+ is larger than 100"),
     ("c1**101", r"column 3: exponent 101 is larger than 100"),
-    ("((c1**10)**10)**10", r"column 15: exponent 1000 is larger than 100"),
+    ("((c1**10)**10)**10", r"column 15: expands to degree 1000, over the degree limit 100"),
+    ("x ** -y ** 2", r"column 3: the exponent must be a number"),
+    ("c1**c2", r"column 3: the exponent must be a number"),
+    ("c1**(2**(1/2))", r"column 3: the exponent must be a number"),
     ("(2**100)*(2**100)**40", r"number too large"),
 ]
 
@@ -261,7 +273,53 @@ def test_exponent_limit_is_inclusive():
     assert parse_formula(f"c1**{MAX_EXPONENT}") == c1**MAX_EXPONENT
     assert parse_formula(f"c1**-{MAX_EXPONENT}") == c1**-MAX_EXPONENT
     assert parse_formula("2**100") == 2**100
-    assert parse_formula("c1**c2**c1") == c1 ** (c2**c1)  # symbolic exponents are fine
+    assert parse_formula("c1**(3-1)") == c1**2  # an exponent that is a number is fine
+
+
+# -- limits on the tree (issue 12: formula bombs) -----------------------------------------
+
+_SUM15 = "(" + " + ".join(f"x{i}" for i in range(15)) + ")"
+
+BOMBS = [
+    ("(((2*a1)**100)**100)**100", r"column 15: expands to degree 10000, over the degree limit 100"),
+    (f"{_SUM15}**100", r"expands to more than 1000 terms, over the term limit"),
+    (f"1/{_SUM15}**100", r"expands to more than 1000 terms, over the term limit"),
+    ("(a + b + c)**100", r"expands to more than 1000 terms"),
+    ("((a + b)**10)**10", r"expands to more than 1000 terms"),
+    ("(a + b)**50*(c + d)**50", r"expands to more than 1000 terms"),
+    ("(x*y)**60", r"column 6: expands to degree 120, over the degree limit 100"),
+    ("x**60*y**41", r"expands to degree 101"),
+    ("1+" * 999 + "1", r"more than 1000 numbers, names and operations: over the size limit"),
+    ("c1*(2**100)**40*(2**100)**2", r"column 3: number too large: more than 4096 bits"),
+    ("(2*c1 + 3)**100*(2**100)**39", r"column 16: number too large"),
+]
+
+
+@pytest.mark.parametrize(("text", "message"), BOMBS)
+def test_formula_bombs_are_refused_on_the_tree_naming_the_limit(text, message):
+    with pytest.raises(FormulaError, match=message):
+        parse_formula(text)
+
+
+def test_size_just_inside_the_limits_is_read():
+    a, b, c, d = sympy.symbols("a b c d")
+    assert parse_formula("(a + b)**100") == (a + b) ** 100  # 101 terms
+    assert len(sympy.expand(parse_formula("(a + b + c + d)**5")).args) == 56
+    assert parse_formula("x**60*y**40") == x**60 * y**40  # degree 100
+    assert parse_formula("1+" * 998 + "1") == 999  # 999 numbers and one sum
+
+
+def test_tree_sizes():
+    from ridecomfort.io.formula import build, parse_tree
+
+    text = "2*(c1*b1**2 + c2*b2**2) + cc1*eY1**2/(c1 + 1)"
+    expr, size = build(parse_tree(text), text)
+    assert expr == 2 * (c1 * b1**2 + c2 * b2**2) + S("cc1") * S("eY1") ** 2 / (c1 + 1)
+    assert size.degree == 1 + 2 + 1  # cc1*eY1**2 over a denominator of degree 1
+    assert size.terms == 2 + 2       # 2*(two terms) + cc1*eY1**2 * (c1 + 1) expanded
+    assert size.nodes == 23 and size.depth == 6
+    assert size.constant is None
+    assert build(parse_tree("2**10/4"), "2**10/4")[1].constant == 256
 
 
 def test_not_a_string():
@@ -371,7 +429,7 @@ def test_random_unicode_text_gives_an_expression_or_a_formula_error(text):
 
 NAMES = ["c1", "a2", "b1", "eX1", "dx1_2", "cc2_3", "Ix", "mu2", "M"]
 NUMBERS = ["1", "2", "3", "7", "0.5", "1.25", "2.5e1", "4E-1"]
-EXPONENTS = ["1", "2", "3", "0.5", "c1", "-1", "-2"]
+EXPONENTS = ["1", "2", "3", "0.5", "-1", "-2"]
 PREC = {"+": 1, "-": 1, "*": 2, "/": 2, "neg": 3, "pos": 3, "**": 4}
 
 
@@ -469,5 +527,5 @@ def test_precedence_and_associativity_match_python(tree):
 def test_division_by_zero_and_limits_in_generated_trees_are_errors():
     with pytest.raises(FormulaError, match="division by zero"):
         parse_formula("c1 / (c1 - c1)")
-    with pytest.raises(FormulaError, match="larger than 100"):
+    with pytest.raises(FormulaError, match="expands to degree 243, over the degree limit 100"):
         parse_formula("((((c1**3)**3)**3)**3)**3 * 2")

@@ -1,9 +1,12 @@
 """A restricted formula grammar for matrix entries read from a user's file.
 
 Matrix entries given as text (``"2*(c1*a1 - c2*a2)"``) are read by a small
-tokenizer and recursive-descent parser of our own, which builds the sympy
-expression directly with sympy's constructors.  Nothing from the text ever
-reaches ``eval``, ``exec``, ``sympify`` or ``parse_expr`` (CONTRACT.md section 6).
+tokenizer and recursive-descent parser of our own into a tree of
+:class:`Node` objects; the tree is checked against the limits below and only
+then built into a sympy expression with sympy's constructors.  Nothing from
+the text ever reaches ``eval``, ``exec``, ``sympify`` or ``parse_expr``
+(CONTRACT.md section 6).  The LaTeX reader (:mod:`ridecomfort.io.latex`)
+builds the same tree from a paper's notation and goes through the same checks.
 
 Grammar (Python's precedence and associativity)::
 
@@ -15,13 +18,17 @@ Grammar (Python's precedence and associativity)::
     atom    := NUMBER | NAME | '(' sum ')'
 
 so ``-a**2`` is ``-(a**2)``, ``a/b*c`` is ``(a/b)*c`` and ``2**-1`` is 1/2.
+An exponent is a number (``c1**2``, ``x**(1/2)``, ``2**-1``): a matrix entry
+is a polynomial, or a ratio of polynomials, in the parameters, and a symbolic
+exponent would make its expanded size unbounded.
 
 Numbers
     ``12``, ``0.5``, ``.5``, ``5.``, ``2.5e4``, ``1E-3``.  All are kept exact:
     integers as :class:`sympy.Integer`, decimals as the :class:`sympy.Rational`
     of their decimal digits (``"0.1"`` is exactly 1/10), so ``"0.5*c1"`` equals
     ``sympy.Rational(1, 2)*c1`` and symbolic comparison stays exact.  A literal
-    has at most 400 significant digits and an exponent ``|e| <= 400``.
+    has at most :data:`MAX_DIGITS` significant digits and an exponent
+    ``|e| <= 400``.
 Names
     ASCII letters, digits and ``_``, starting with a letter: the symbols of
     CONTRACT.md section 6 (``M``, ``Ix``, ``a1``, ``cg2``, ``eX1``, ``dx1_2``,
@@ -29,24 +36,42 @@ Names
     Python keyword are refused.  Every name is a plain ``sympy.Symbol(name)``
     (no assumptions, so it compares equal to the symbols of
     :mod:`ridecomfort.derive.parameters`); ``E``, ``I`` and ``pi`` are symbols too,
-    not constants.
+    not constants.  A caller that knows the names in use (the cross-check knows
+    the vehicle's symbols) passes them as `allowed_names`: any other name is
+    refused, with the allowed ones and the closest match (``'ccl'``: did you
+    mean ``'cc1'``?).
+
+Limits, checked on the tree before sympy sees it (each refusal names its limit)
+    ==========================  ==========================================================
+    :data:`MAX_LENGTH`          2000 characters of text
+    :data:`MAX_DEPTH`           64 nested levels (parentheses, signs, exponents)
+    :data:`MAX_NODES`           1000 numbers, names and operations in the tree
+    :data:`MAX_EXPONENT`        100: ``|e|`` of an exponent
+    :data:`MAX_DEGREE`          100: total degree after expansion, exponents multiplied
+                                along each path (``((2*a1)**100)**100`` has 10000)
+    :data:`MAX_TERMS`           1000 terms after expansion, estimated from above
+                                (a sum of t terms to the power k gives up to
+                                C(t + k - 1, k)), so ``expand`` stays fast
+    :data:`MAX_NUMBER_BITS`     4096 bits of any exact number, also of the coefficients
+                                the expansion can make
+    ==========================  ==========================================================
 
 Everything else is a :class:`~ridecomfort.exceptions.FormulaError` whose
 message gives the 1-based column and what was expected: attribute access,
 calls, brackets, strings, commas, ``=``, ``//``, ``%``, ``^`` ("use ** for
-powers"), an empty formula, unbalanced parentheses, more than
-:data:`MAX_LENGTH` characters, more than :data:`MAX_DEPTH` nested levels
-(parentheses, unary signs and right-hand sides of ``**`` each count one), a numeric
-exponent larger than :data:`MAX_EXPONENT` in size, a number of more than
-:data:`MAX_NUMBER_BITS` bits, and a division by zero.
+powers"), an empty formula, unbalanced parentheses, a limit above, and a
+division by zero.
 """
 
 from __future__ import annotations
 
+import difflib
 import keyword
+import math
 from collections.abc import Collection, Mapping
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from dataclasses import dataclass, replace
+from fractions import Fraction
+from typing import TYPE_CHECKING, Any
 
 from ..exceptions import FormulaError
 
@@ -55,20 +80,39 @@ if TYPE_CHECKING:
 
 __all__ = [
     "parse_formula",
+    "parse_tree",
+    "build",
+    "exact_number",
+    "check_names",
+    "closest_name",
+    "Node",
+    "TreeSize",
     "MAX_LENGTH",
     "MAX_DEPTH",
+    "MAX_NODES",
     "MAX_EXPONENT",
+    "MAX_DEGREE",
+    "MAX_TERMS",
     "MAX_NUMBER_BITS",
+    "MAX_DIGITS",
 ]
 
 #: Longest formula accepted, in characters.
 MAX_LENGTH = 2000
 #: Deepest nesting of parentheses, unary signs and powers accepted.
 MAX_DEPTH = 64
-#: Largest size of a numeric exponent, ``|e|`` in ``x**e`` (and in ``x**a**b`` after merging).
+#: Largest tree: numbers, names and operations.
+MAX_NODES = 1000
+#: Largest size of an exponent, ``|e|`` in ``x**e``.
 MAX_EXPONENT = 100
+#: Largest total degree of the expanded formula (exponents multiply along a path).
+MAX_DEGREE = 100
+#: Largest number of terms of the expanded formula (an upper estimate).
+MAX_TERMS = 1000
 #: Largest size of an exact number (numerator or denominator), in bits.
 MAX_NUMBER_BITS = 4096
+#: Largest number of significant digits of a number literal.
+MAX_DIGITS = 400
 #: Largest size of the exponent of a number literal, ``|e|`` in ``1.5e<e>``.
 MAX_LITERAL_EXPONENT = 400
 
@@ -95,11 +139,58 @@ _REFUSED = {
 }
 
 
+# -- the tree ------------------------------------------------------------------------
+
+
 @dataclass(frozen=True)
-class _Token:
-    kind: str  # "num", "name", "op", "end"
-    text: str
-    pos: int  # 0-based index into the formula
+class Node:
+    """One node of a parsed formula.
+
+    Attributes
+    ----------
+    kind : str
+        ``"num"`` (an exact number), ``"name"``, ``"add"`` (a sum of `args`),
+        ``"mul"`` (a product of `args`), ``"neg"`` (minus ``args[0]``), ``"inv"``
+        (1 / ``args[0]``) or ``"pow"`` (``args[0]`` to the power ``args[1]``).
+    args : tuple of Node
+        The operands, in the order of the text.
+    value : fractions.Fraction or str or None
+        The number of a ``"num"``, the name of a ``"name"``.
+    pos : int
+        0-based index in the text of the token the node stands for (the
+        operator of an operation), for error messages.
+    """
+
+    kind: str
+    args: tuple[Node, ...] = ()
+    value: Any = None
+    pos: int = 0
+
+
+@dataclass(frozen=True)
+class TreeSize:
+    """What a tree would expand to, as checked against the limits.
+
+    Attributes
+    ----------
+    nodes, depth : int
+        Numbers, names and operations; deepest path.
+    degree : fractions.Fraction
+        Total degree after expansion (an upper bound).
+    terms : int
+        Terms after expansion (an upper bound).
+    bits : int
+        Size of the largest number the expansion can make (an upper bound).
+    constant : fractions.Fraction or None
+        The exact value when the tree holds no name.
+    """
+
+    nodes: int
+    depth: int
+    degree: Fraction
+    terms: int
+    bits: int
+    constant: Fraction | None
 
 
 def _excerpt(text: str) -> str:
@@ -115,6 +206,13 @@ def _fail(text: str, pos: int, message: str) -> FormulaError:
     err.position = pos
     err.text = text
     return err
+
+
+@dataclass(frozen=True)
+class _Token:
+    kind: str  # "num", "name", "op", "end"
+    text: str
+    pos: int  # 0-based index into the formula
 
 
 def _describe(tok: _Token) -> str:
@@ -201,36 +299,45 @@ def _tokenize(text: str) -> list[_Token]:
     return tokens
 
 
-def _number(text: str, tok: _Token):
-    """The exact sympy number of a decimal literal (Integer or Rational)."""
-    import sympy
+def exact_number(literal: str) -> Fraction:
+    """The exact value of a decimal literal (``"12"``, ``"0.1"``, ``"2.5e4"``).
 
-    lit = tok.text
-    mantissa, _, exp_text = lit.lower().partition("e")
+    Raises
+    ------
+    FormulaError
+        More than :data:`MAX_DIGITS` significant digits, or an exponent larger
+        than :data:`MAX_LITERAL_EXPONENT` in size; ``ValueError`` for text that
+        is not a decimal literal.
+    """
+    mantissa, _, exp_text = literal.lower().partition("e")
     int_part, _, frac_part = mantissa.partition(".")
+    sign = -1 if int_part.startswith("-") else 1
+    int_part = int_part.lstrip("+-")
+    if len(exp_text.lstrip("+-")) > 6:
+        raise _fail(literal, 0, f"number {literal[:20]!r} has an exponent larger than "
+                    f"{MAX_LITERAL_EXPONENT} in size")
     exponent = int(exp_text) if exp_text else 0
     if abs(exponent) > MAX_LITERAL_EXPONENT:
-        raise _fail(text, tok.pos, f"number {lit!r} has an exponent larger than "
+        raise _fail(literal, 0, f"number {literal!r} has an exponent larger than "
                     f"{MAX_LITERAL_EXPONENT} in size")
     digits = (int_part + frac_part).lstrip("0") or "0"
-    if len(digits) > 400:
-        raise _fail(text, tok.pos, f"number {lit[:20]!r}... has more than 400 digits")
+    if len(digits) > MAX_DIGITS:
+        raise _fail(literal, 0, f"number {literal[:20]!r}... has more than {MAX_DIGITS} digits")
+    if not digits.isdigit() or not (int_part + frac_part).isascii():
+        raise ValueError(f"not a decimal literal: {literal!r}")
     exponent -= len(frac_part)
-    value = int(digits)
+    value = sign * int(digits)
     if exponent >= 0:
-        return sympy.Integer(value * 10**exponent)
-    return sympy.Rational(value, 10 ** (-exponent))
+        return Fraction(value * 10**exponent)
+    return Fraction(value, 10 ** (-exponent))
 
 
 class _Parser:
-    def __init__(self, text: str, symbols: Mapping[str, sympy.Symbol] | None,
-                 allowed: Collection[str] | None):
+    def __init__(self, text: str):
         self.text = text
         self.tokens = _tokenize(text)
         self.i = 0
         self.depth = -1  # the formula's own level is not nesting
-        self.symbols = symbols
-        self.allowed = allowed
 
     # -- token helpers ---------------------------------------------------------
     @property
@@ -250,14 +357,14 @@ class _Parser:
             raise self.fail(tok, f"nesting deeper than {MAX_DEPTH} levels")
 
     # -- grammar ---------------------------------------------------------------
-    def parse(self):
+    def parse(self) -> Node:
         if self.tok.kind == "end":
             raise self.fail(self.tok, "empty formula: expected a number or a name")
-        expr = self.sum()
+        tree = self.sum()
         tok = self.tok
         if tok.kind != "end":
             raise self.fail(tok, self.after_operand(tok))
-        return expr
+        return tree
 
     def after_operand(self, tok: _Token) -> str:
         """Message for a token that cannot follow a complete operand."""
@@ -270,125 +377,336 @@ class _Parser:
             return f"expected an operator (+ - * / **), got {got} (write a*b, not a b)"
         return f"expected an operator (+ - * / **), got {got}"
 
-    def sum(self):
-        import sympy
-
-        left = self.product()
+    def sum(self) -> Node:
+        first = self.product()
+        terms = [first]
+        pos = self.tok.pos
         while self.at("+", "-"):
             op = self.tok
             self.i += 1
             right = self.product()
-            left = sympy.Add(left, right if op.text == "+" else sympy.Mul(-1, right))
-        return left
+            terms.append(right if op.text == "+" else Node("neg", (right,), pos=op.pos))
+        return first if len(terms) == 1 else Node("add", tuple(terms), pos=pos)
 
-    def product(self):
-        import sympy
-
-        left = self.unary()
+    def product(self) -> Node:
+        first = self.unary()
+        factors = [first]
+        pos = self.tok.pos
         while self.at("*", "/"):
             op = self.tok
             self.i += 1
             right = self.unary()
-            if op.text == "*":
-                left = sympy.Mul(left, right)
-            else:
-                if right.is_zero:
-                    raise self.fail(op, "division by zero")
-                left = sympy.Mul(left, sympy.Pow(right, -1))
-            self.check_finite(op, left)
-        return left
+            factors.append(right if op.text == "*" else Node("inv", (right,), pos=op.pos))
+        return first if len(factors) == 1 else Node("mul", tuple(factors), pos=pos)
 
-    def unary(self):
-        import sympy
-
+    def unary(self) -> Node:
         tok = self.tok
         self.enter(tok)
         try:
             if self.at("+", "-"):
                 self.i += 1
                 operand = self.unary()
-                return operand if tok.text == "+" else sympy.Mul(-1, operand)
+                return operand if tok.text == "+" else Node("neg", (operand,), pos=tok.pos)
             return self.power()
         finally:
             self.depth -= 1
 
-    def power(self):
-        import sympy
-
+    def power(self) -> Node:
         base = self.atom()
         if not self.at("**"):
             return base
         op = self.tok
         self.i += 1
         exponent = self.unary()
-        self.check_power(op, base, exponent)
-        result = sympy.Pow(base, exponent)
-        self.check_finite(op, result)
-        if isinstance(result, sympy.Pow) and result.exp.is_Number:
-            if abs(result.exp) > MAX_EXPONENT:
-                raise self.fail(op, f"exponent {result.exp} is larger than {MAX_EXPONENT} in size")
-        return result
+        return Node("pow", (base, exponent), pos=op.pos)
 
-    def atom(self):
+    def atom(self) -> Node:
         tok = self.tok
         if tok.kind == "num":
             self.i += 1
-            return _number(self.text, tok)
+            return Node("num", value=exact_number_at(self.text, tok.text, tok.pos), pos=tok.pos)
         if tok.kind == "name":
             self.i += 1
-            return self.symbol(tok)
+            return Node("name", value=tok.text, pos=tok.pos)
         if tok.text == "(":
             self.i += 1
             if self.at(")"):
                 raise self.fail(self.tok, "empty parentheses: expected a number, a name or '('")
-            expr = self.sum()
+            tree = self.sum()
             if not self.at(")"):
                 if self.tok.kind == "end":
                     raise self.fail(self.tok, f"expected ')' to close the '(' at column "
                                     f"{tok.pos + 1}, got the end of the formula")
                 raise self.fail(self.tok, self.after_operand(self.tok))
             self.i += 1
-            return expr
+            return tree
         raise self.fail(tok, f"expected a number, a name or '(', got {_describe(tok)}")
 
-    # -- checks ----------------------------------------------------------------
-    def symbol(self, tok: _Token):
-        import sympy
 
-        name = tok.text
-        if self.symbols is not None and name in self.symbols:
-            if self.allowed is None or name in self.allowed:
-                return self.symbols[name]
-        allowed = self.allowed
-        if allowed is None and self.symbols is not None:
-            allowed = self.symbols.keys()
-        if allowed is not None and name not in allowed:
-            some = sorted(allowed)
-            listed = ", ".join(some[:8]) + (", ..." if len(some) > 8 else "")
-            hint = f"expected one of {listed}" if some else "no names are allowed here"
-            raise self.fail(tok, f"unknown name {name!r}: {hint}")
-        return sympy.Symbol(name)
+def exact_number_at(text: str, literal: str, pos: int) -> Fraction:
+    """:func:`exact_number` with errors placed at `pos` of `text`."""
+    try:
+        return exact_number(literal)
+    except FormulaError as exc:
+        reason = str(exc).split(": ", 1)[1]
+        raise _fail(text, pos, reason) from None
 
-    def check_power(self, op: _Token, base, exponent) -> None:
-        if exponent.is_Number:
-            if abs(exponent) > MAX_EXPONENT:
-                raise self.fail(op, f"exponent {exponent} is larger than {MAX_EXPONENT} in size")
-            if base.is_Number:
-                if base.is_zero and exponent.is_negative:
-                    raise self.fail(op, "division by zero (0 to a negative power)")
-                bits = max(abs(base.p).bit_length(), abs(base.q).bit_length())
-                if bits * abs(exponent) > MAX_NUMBER_BITS:
-                    raise self.fail(op, f"number too large: more than {MAX_NUMBER_BITS} bits")
 
-    def check_finite(self, op: _Token, expr) -> None:
-        import sympy
+# -- names -----------------------------------------------------------------------------
 
-        if expr.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
-            raise self.fail(op, "division by zero")
-        if expr.is_Number and expr.is_Rational:
-            bits = max(abs(expr.p).bit_length(), abs(expr.q).bit_length())
-            if bits > MAX_NUMBER_BITS:
-                raise self.fail(op, f"number too large: more than {MAX_NUMBER_BITS} bits")
+
+def unknown_name_message(name: str, allowed: Collection[str]) -> str:
+    """``unknown name 'ccl' (did you mean 'cc1'?): expected one of ...``."""
+    some = sorted(allowed, key=_name_order)
+    if not some:
+        return f"unknown name {name!r}: no names are allowed here"
+    close = closest_name(name, some)
+    hint = f" (did you mean {close!r}?)" if close else ""
+    shown = ", ".join(some[:_NAMES_SHOWN])
+    rest = f", ... ({len(some)} names)" if len(some) > _NAMES_SHOWN else ""
+    return f"unknown name {name!r}{hint}: expected one of {shown}{rest}"
+
+
+_NAMES_SHOWN = 24
+#: Characters typed for one another: ``ccl`` for ``cc1``, ``aO`` for ``a0``.
+_LOOKALIKE = str.maketrans("lIOo", "1100")
+
+
+def closest_name(name: str, names: Collection[str]) -> str | None:
+    """The allowed name `name` was most likely meant to be, or None.
+
+    A look-alike (``l`` for ``1``, ``O`` for ``0``) wins; otherwise the most
+    similar name by :class:`difflib.SequenceMatcher` with a ratio of at least
+    0.6, the first in natural order on a tie.
+    """
+    plain = name.translate(_LOOKALIKE)
+    ordered = sorted(names, key=_name_order)
+    for other in ordered:
+        if other.translate(_LOOKALIKE) == plain:
+            return other
+    best, score = None, 0.6
+    for other in ordered:
+        ratio = difflib.SequenceMatcher(None, name, other).ratio()
+        if ratio > score or (ratio == score and best is None):
+            best, score = other, ratio
+    return best
+
+
+def _name_order(name: str):
+    """Sort ``a2`` before ``a10``: letters, then the numbers in the name."""
+    head = name.rstrip("0123456789_")
+    nums = [int(p) for p in name[len(head):].split("_") if p.isdigit()]
+    return (head, nums, name)
+
+
+def check_names(tree: Node, text: str, allowed: Collection[str] | None) -> None:
+    """Refuse the first name of `tree` (in text order) that is not in `allowed`."""
+    if allowed is None:
+        return
+    stack = [tree]
+    while stack:
+        node = stack.pop()
+        if node.kind == "name" and node.value not in allowed:
+            raise _fail(text, node.pos, unknown_name_message(node.value, allowed))
+        stack.extend(reversed(node.args))
+
+
+# -- limits ------------------------------------------------------------------------------
+
+
+def _bits(value: Fraction) -> int:
+    return max(abs(value.numerator).bit_length(), value.denominator.bit_length())
+
+
+def _terms_of_power(terms: int, k: int) -> int:
+    """Upper bound of the terms of (a sum of `terms` terms) ** k: C(terms + k - 1, k)."""
+    if terms <= 1 or k == 0:
+        return 1
+    if k > MAX_TERMS or terms > MAX_TERMS:
+        return MAX_TERMS + 1
+    return min(math.comb(terms + k - 1, k), MAX_TERMS + 1)
+
+
+def measure(tree: Node, text: str) -> TreeSize:
+    """Check `tree` against the limits of the module docstring; its sizes.
+
+    Raises
+    ------
+    FormulaError
+        At the node where a limit is first exceeded, naming the limit.
+    """
+    count = [0]
+
+    def visit(node: Node, level: int) -> TreeSize:
+        count[0] += 1
+        if count[0] > MAX_NODES:
+            raise _fail(text, node.pos, f"more than {MAX_NODES} numbers, names and operations: "
+                        f"over the size limit")
+        if level > MAX_DEPTH:
+            raise _fail(text, node.pos, f"nesting deeper than {MAX_DEPTH} levels")
+        kind = node.kind
+        if kind == "num":
+            value = node.value
+            size = TreeSize(1, 1, Fraction(0), 1, _bits(value), value)
+        elif kind == "name":
+            size = TreeSize(1, 1, Fraction(1), 1, 0, None)
+        else:
+            parts = [visit(a, level + 1) for a in node.args]
+            size = _combine(node, parts, text)
+            if size.constant is not None:  # exact, not the estimate
+                size = replace(size, bits=_bits(size.constant))
+        if size.degree > MAX_DEGREE:
+            raise _fail(text, node.pos, f"expands to degree {_show_fraction(size.degree)}, over "
+                        f"the degree limit {MAX_DEGREE}")
+        if size.terms > MAX_TERMS:
+            raise _fail(text, node.pos, f"expands to more than {MAX_TERMS} terms, over the "
+                        "term limit")
+        if size.bits > MAX_NUMBER_BITS:
+            raise _fail(text, node.pos, f"number too large: more than {MAX_NUMBER_BITS} bits")
+        return size
+
+    return visit(tree, 0)
+
+
+def _show_fraction(value: Fraction) -> str:
+    return str(value.numerator) if value.denominator == 1 else f"{float(value):g}"
+
+
+def _combine(node: Node, parts: list[TreeSize], text: str) -> TreeSize:
+    nodes = 1 + sum(p.nodes for p in parts)
+    depth = 1 + max(p.depth for p in parts)
+    kind = node.kind
+    consts = [p.constant for p in parts]
+    known = all(c is not None for c in consts)
+    if kind == "add":
+        return TreeSize(nodes, depth, max(p.degree for p in parts),
+                        min(sum(p.terms for p in parts), MAX_TERMS + 1),
+                        max(p.bits for p in parts) + len(parts).bit_length(),
+                        sum(consts, Fraction(0)) if known else None)
+    if kind == "mul":
+        terms = 1
+        for p in parts:
+            terms = min(terms * p.terms, MAX_TERMS + 1)
+        constant = None
+        if known:
+            constant = Fraction(1)
+            for c in consts:
+                constant *= c
+        return TreeSize(nodes, depth, sum((p.degree for p in parts), Fraction(0)), terms,
+                        sum(p.bits for p in parts) + terms.bit_length(), constant)
+    (inner,) = parts[:1]
+    if kind == "neg":
+        return TreeSize(nodes, depth, inner.degree, inner.terms, inner.bits,
+                        -inner.constant if known else None)
+    if kind == "inv":
+        if known and inner.constant == 0:
+            raise _fail(text, node.pos, "division by zero")
+        return TreeSize(nodes, depth, inner.degree, inner.terms, inner.bits,
+                        1 / inner.constant if known else None)
+    if kind == "pow":
+        base, exp = parts
+        e = exp.constant
+        if e is None:
+            raise _fail(text, node.pos, "the exponent must be a number (a matrix entry is a "
+                        "polynomial or a ratio of polynomials in the parameters)")
+        if abs(e) > MAX_EXPONENT:
+            raise _fail(text, node.pos, f"exponent {_show_fraction(e)} is larger than "
+                        f"{MAX_EXPONENT} in size")
+        k = math.floor(abs(e))
+        constant = None
+        if base.constant is not None:
+            if base.constant == 0 and e < 0:
+                raise _fail(text, node.pos, "division by zero (0 to a negative power)")
+            if e.denominator == 1:
+                if base.bits * k > MAX_NUMBER_BITS:
+                    raise _fail(text, node.pos, f"number too large: more than "
+                                f"{MAX_NUMBER_BITS} bits")
+                constant = base.constant ** int(e)
+        terms = _terms_of_power(base.terms, k)
+        bits = base.bits * max(k, 1) + k * max(base.terms - 1, 0).bit_length()
+        return TreeSize(nodes, depth, base.degree * abs(e), terms, bits, constant)
+    raise AssertionError(f"unknown node kind {kind!r}")
+
+
+# -- sympy -------------------------------------------------------------------------------
+
+
+def build(
+    tree: Node,
+    text: str,
+    *,
+    symbols: Mapping[str, sympy.Symbol] | None = None,
+    allowed_names: Collection[str] | None = None,
+) -> tuple[sympy.Expr, TreeSize]:
+    """Check a parsed tree (names, then limits) and build its sympy expression.
+
+    Parameters
+    ----------
+    tree : Node
+        From :func:`parse_tree` or the LaTeX reader.
+    text : str
+        The text the tree was read from (for the columns of error messages).
+    symbols, allowed_names
+        As for :func:`parse_formula`.
+
+    Returns
+    -------
+    (sympy.Expr, TreeSize)
+    """
+    allowed = allowed_names
+    if allowed is None and symbols is not None:
+        allowed = symbols.keys()
+    check_names(tree, text, allowed)
+    size = measure(tree, text)
+    return _to_sympy(tree, text, symbols or {}), size
+
+
+def _to_sympy(tree: Node, text: str, symbols: Mapping[str, Any]):
+    import sympy
+
+    def conv(node: Node):
+        kind = node.kind
+        if kind == "num":
+            v = node.value
+            return sympy.Integer(v.numerator) if v.denominator == 1 else \
+                sympy.Rational(v.numerator, v.denominator)
+        if kind == "name":
+            sym = symbols.get(node.value)
+            return sym if sym is not None else sympy.Symbol(node.value)
+        args = [conv(a) for a in node.args]
+        if kind == "add":
+            out = sympy.Add(*args)
+        elif kind == "mul":
+            out = sympy.Mul(*args)
+        elif kind == "neg":
+            out = sympy.Mul(-1, args[0])
+        elif kind == "inv":
+            if args[0].is_zero:
+                raise _fail(text, node.pos, "division by zero")
+            out = sympy.Pow(args[0], -1)
+        else:
+            out = sympy.Pow(args[0], args[1])
+        if out.has(sympy.zoo, sympy.nan, sympy.oo, -sympy.oo):
+            raise _fail(text, node.pos, "division by zero")
+        return out
+
+    return conv(tree)
+
+
+def parse_tree(text: str) -> Node:
+    """Read one formula of the restricted grammar into its tree, checking only the syntax.
+
+    Raises
+    ------
+    FormulaError
+        As :func:`parse_formula` for the grammar, the length and the nesting.
+    """
+    if not isinstance(text, str):
+        raise FormulaError(f"formula: expected a string, got {type(text).__name__}")
+    if len(text) > MAX_LENGTH:
+        raise FormulaError(f"formula {_excerpt(text)}: is {len(text)} characters long, "
+                           f"at most {MAX_LENGTH} allowed")
+    return _Parser(text).parse()
 
 
 def parse_formula(
@@ -403,14 +721,14 @@ def parse_formula(
     ----------
     text : str
         The formula, e.g. ``"2*(c1*a1 - c2*a2)"``; at most :data:`MAX_LENGTH`
-        characters.  The grammar is in the module docstring.
+        characters.  The grammar and the limits are in the module docstring.
     symbols : mapping of str to sympy.Symbol, optional
         The symbol to use for a name (e.g. the vehicle's own symbols).  When
         given without `allowed_names`, its keys are the allowed names.
     allowed_names : collection of str, optional
         The names a formula may use; any other name is an error that lists
-        some allowed ones.  Names allowed here but not in `symbols` become
-        ``sympy.Symbol(name)``.  Default: any name (plain symbols).
+        the allowed ones and the closest.  Names allowed here but not in
+        `symbols` become ``sympy.Symbol(name)``.  Default: any name (plain symbols).
 
     Returns
     -------
@@ -420,10 +738,10 @@ def parse_formula(
     Raises
     ------
     FormulaError
-        On anything outside the grammar, with the column and what was expected,
-        e.g. ``formula 'c1 ^ 2', column 4: unexpected '^': use ** for powers``.
-        Its ``position`` attribute is the 0-based index of the offending
-        character (``len(text)`` for "at the end") when the grammar is broken.
+        On anything outside the grammar or over a limit, with the column and
+        what was expected, e.g. ``formula 'c1 ^ 2', column 4: unexpected '^':
+        use ** for powers``.  Its ``position`` attribute is the 0-based index
+        of the offending character (``len(text)`` for "at the end").
 
     Examples
     --------
@@ -432,9 +750,5 @@ def parse_formula(
     >>> parse_formula("-b1**2 + 0.5e1")
     5 - b1**2
     """
-    if not isinstance(text, str):
-        raise FormulaError(f"formula: expected a string, got {type(text).__name__}")
-    if len(text) > MAX_LENGTH:
-        raise FormulaError(f"formula {_excerpt(text)}: is {len(text)} characters long, "
-                           f"at most {MAX_LENGTH} allowed")
-    return _Parser(text, symbols, allowed_names).parse()
+    tree = parse_tree(text)
+    return build(tree, text, symbols=symbols, allowed_names=allowed_names)[0]
