@@ -251,7 +251,9 @@ def test_check_json_and_exit_1_on_disagreement(capsys, tmp_path):
 
 def test_check_against_bad_file_exit_2(capsys, tmp_path):
     f = tmp_path / "m.json"
-    f.write_text('{"C": [["__import__(\'os\')"]]}')
+    rows = [[0] * 8 for _ in range(8)]  # the car's 8 DOF: a wrong size is refused first
+    rows[0][0] = "__import__('os')"
+    f.write_text(json.dumps({"C": rows}))
     code, _, err = run(capsys, "check", "--example", "car", "--against", str(f))
     assert code == 2 and "C[1][1]" in err and "Traceback" not in err
 

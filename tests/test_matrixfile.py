@@ -170,7 +170,7 @@ BAD = [
     ({"Kh": [[1, 2]], "inputs": ["h1", "h1"]}, r"^inputs\[2\]: duplicate name 'h1'"),
     ({"C": [[1]], "source": 3}, r"^source: expected a string, got number 3$"),
     ({"C": [[1]], "note": ["x"]}, r"^note: expected a string, got a list$"),
-    ([[1]], r"^matrices file: expected a table of keys, got a list$"),
+    ([[1]], r"bad.json: expected a table of keys, got a list$"),
 ]
 
 
@@ -187,7 +187,8 @@ BAD_TEXT = [
      r"'1e401' has an exponent larger than 400"),
     ("bad.json", '{"C": [[1]], "C": [[2]]}', r"bad.json: C: duplicate key$"),
     ("bad.json", '{"C": [[1]]', r"bad.json: not valid JSON"),
-    ("bad.json", "[" * 100000 + "]" * 100000, r"bad.json: not valid JSON"),
+    ("bad.json", "[" * 100000 + "]" * 100000, r"bad.json: brackets nested deeper than 16 levels "
+     r"\(line 1\); a matrices file needs 3$"),
     ("bad.toml", "C = [[1]\n", r"bad.toml: not valid TOML"),
     ("bad.toml", "C = [[inf]]", r"^C\[1\]\[1\]: expected a finite number, got inf$"),
     ("bad.toml", "C = [[nan]]", r"^C\[1\]\[1\]: expected a finite number, got nan$"),
@@ -217,11 +218,13 @@ def test_all_problems_are_reported_together(tmp_path):
     with pytest.raises(InputError) as info:
         read_matrices(_write(tmp_path, "bad.json", content))
     lines = str(info.value).splitlines()
-    assert [line.split(":")[0] for line in lines] == ["extra", "C[1][2]", "C[2][1]", "inputs[2]"]
+    # the keys and names first (checked before any entry is parsed), then the entries
+    assert [line.split(":")[0] for line in lines] == ["extra", "inputs[2]", "C[1][2]", "C[2][1]"]
 
 
 def test_bad_format_name():
-    with pytest.raises(InputError, match="format: expected 'json', 'toml' or 'auto'"):
+    with pytest.raises(InputError, match="format: expected 'json', 'toml', 'auto', 'latex' or "
+                       "'csv', got 'yaml'"):
         loads_matrices("{}", format="yaml")
 
 
@@ -361,3 +364,173 @@ def test_paper_eq6_file_printed_entries_agree_but_one_and_the_rest_is_missing():
                 assert same is ((i, j) != misprinted), (i, j)
     aligned = align(mf, vehicle.dof, vehicle.inputs)
     assert aligned.C == mf.C and aligned.missing == mf.missing
+
+
+# -- the keys of `ridecomfort matrices --format json`, and files that are not matrices -------
+
+
+def test_the_keys_of_the_matrices_output_are_read():
+    mf = matrices_from_dict({"method": "formal", "symbolic": False, "sizes": {"n": 1, "p": 2,
+                             "m": 0}, "dof": ["a1.z", "body.z", "body.pitch"],
+                             "C": [[1, 0, 0], [0, 2, 0], [0, 0, 3]]})
+    assert (mf.method, mf.symbolic, mf.sizes) == ("formal", False, (1, 2, 0))
+    assert mf.entries_given == {"C": 9}
+
+
+@pytest.mark.parametrize(("extra", "message"), [
+    ({"sizes": {"n": 1, "p": 1, "m": 0}}, r"^sizes: n \+ p \+ m = 2, the matrices have 3 rows$"),
+    ({"sizes": {"n": 1, "p": 2}}, r"^sizes: expected a table of n, p and m, got a table with "
+     r"keys n, p$"),
+    ({"sizes": {"n": -1, "p": 4, "m": 0}}, r"^sizes.n: expected a whole number >= 0, got number "
+     r"-1$"),
+    ({"sizes": [1, 2, 0]}, r"^sizes: expected a table of n, p and m, got a list$"),
+    ({"symbolic": "no"}, r"^symbolic: expected true or false, got string 'no'$"),
+    ({"method": 3}, r"^method: expected a string, got number 3$"),
+    ({"K": [[1]]}, r"^K: unknown key; .*\(here C is the stiffness matrix and B the damping "
+     r"matrix\)$"),
+])
+def test_bad_info_keys(extra, message):
+    with pytest.raises(InputError, match=message):
+        matrices_from_dict({"C": [[1, 0, 0], [0, 2, 0], [0, 0, 3]], **extra})
+
+
+def test_null_and_a_check_report_are_refused_with_a_reason(tmp_path):
+    with pytest.raises(InputError, match=r"n.json: holds null, not a table of matrices"):
+        read_matrices(_write(tmp_path, "n.json", "null"))
+    report = {"agree": False, "mismatches": [{"matrix": "C", "block": "c22", "row": "body.z",
+                                               "col": "body.z", "formal": 1.0, "derived": 2.0}]}
+    with pytest.raises(InputError, match=r"r.json: is a report of 'ridecomfort check --format "
+                       r"json', which lists disagreements, not matrices"):
+        read_matrices(_write(tmp_path, "r.json", report))
+
+
+def test_a_file_that_gives_no_entry_is_refused(tmp_path):
+    with pytest.raises(InputError, match=r"dots.json: every entry is '...' \(not given\): "
+                       r"nothing to compare$"):
+        read_matrices(_write(tmp_path, "dots.json", {"C": [["...", None], [None, "..."]],
+                                                     "Kh": [["..."], [None]]}))
+    # one matrix left out entirely is fine when another gives entries
+    mf = matrices_from_dict({"C": [["...", None], [None, "..."]], "M": [[1, 0], [0, 1]]})
+    assert mf.entries_given == {"M": 4, "C": 0}
+
+
+# -- sizes against the vehicle, before any entry is parsed ----------------------------------
+
+
+def test_expected_sizes_are_checked_before_the_entries(tmp_path, monkeypatch):
+    import ridecomfort.io.formula as formula
+
+    def never(*args, **kwargs):
+        raise AssertionError("an entry was parsed")
+
+    monkeypatch.setattr(formula, "parse_tree", never)
+    big = [["c1"] * 40 for _ in range(40)]
+    with pytest.raises(InputError, match=r"^C: has 40 rows, the vehicle has 3 DOF \(body.z, "
+                       r"body.roll, body.pitch\); add a 'dof' list to name the rows$"):
+        matrices_from_dict({"C": big}, dof=["body.z", "body.roll", "body.pitch"])
+    with pytest.raises(InputError, match=r"^dof: missing body.roll; not in the vehicle: a1.z"):
+        matrices_from_dict({"C": [["c1", 0], [0, "c1"]], "dof": ["body.z", "a1.z"]},
+                           dof=["body.z", "body.roll"])
+    with pytest.raises(InputError, match=r"^Kh: has 1 columns, the vehicle has 2 inputs \(h1, "
+                       r"h2\); add an 'inputs' list"):
+        matrices_from_dict({"Kh": [["c1"], ["c1"]]}, dof=["body.z", "body.pitch"],
+                           inputs=["h1", "h2"])
+    with pytest.raises(InputError, match=r"^inputs: missing h2; not in the vehicle: h9"):
+        matrices_from_dict({"Kh": [["c1", "c1"]], "inputs": ["h1", "h9"]}, dof=["body.z"],
+                           inputs=["h1", "h2"])
+
+
+def test_sizes_over_the_limits_are_refused_before_parsing():
+    from ridecomfort.io.matrixfile import MAX_DIMENSION, MAX_ENTRIES
+
+    with pytest.raises(InputError, match=f"^C: has {MAX_DIMENSION + 1} rows, at most "
+                       f"{MAX_DIMENSION} read$"):
+        matrices_from_dict({"C": [[0]] * (MAX_DIMENSION + 1)})
+    n = int(MAX_ENTRIES**0.5) + 1
+    with pytest.raises(InputError, match=f"has {n * n} entries, at most {MAX_ENTRIES} read"):
+        matrices_from_dict({"C": [[0] * n for _ in range(n)]})
+
+
+def test_many_problems_are_listed_up_to_a_bound():
+    from ridecomfort.io.matrixfile import MAX_PROBLEMS
+
+    with pytest.raises(InputError) as info:
+        matrices_from_dict({"C": [["x ^ 2"] * 30 for _ in range(30)]})
+    lines = str(info.value).splitlines()
+    assert len(lines) == MAX_PROBLEMS + 1
+    assert lines[-1] == f"... and {900 - MAX_PROBLEMS} more problems"
+
+
+def test_the_formulas_of_a_file_share_one_term_budget():
+    from ridecomfort.io.matrixfile import MAX_FILE_TERMS
+
+    entry = "(a1 + a2 + a3 + a4 + a5 + a6 + a7 + a8 + a9 + a10)**3"  # 220 terms, under 1000
+    n = int((MAX_FILE_TERMS / 220) ** 0.5) + 1
+    with pytest.raises(InputError, match=f"the formulas expand to more than {MAX_FILE_TERMS} "
+                       "terms in all"):
+        matrices_from_dict({"C": [[entry] * n for _ in range(n)]})
+
+
+# -- hostile files: bounded reads, nesting, huge numbers -------------------------------------
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/dev/zero"), reason="no /dev/zero")
+def test_a_device_is_read_only_up_to_the_cap():
+    with pytest.raises(InputError, match=r"^/dev/zero: more than 10000000 bytes, at most "
+                       r"10000000 read$"):
+        read_matrices("/dev/zero")
+
+
+def test_a_pipe_is_read_and_capped(tmp_path, monkeypatch):
+    import os
+    import threading
+
+    import ridecomfort.io.matrixfile as mfmod
+
+    fifo = tmp_path / "pipe"
+    if not hasattr(os, "mkfifo"):
+        pytest.skip("no named pipes")
+    os.mkfifo(fifo)
+
+    def writer(data):
+        with open(fifo, "wb") as fh:
+            try:
+                fh.write(data)
+            except BrokenPipeError:
+                pass
+
+    t = threading.Thread(target=writer, args=(b'{"C": [["c1"]]}',))
+    t.start()
+    assert read_matrices(fifo).C[0, 0] == c1
+    t.join()
+    monkeypatch.setattr(mfmod, "MAX_FILE_BYTES", 1000)
+    t = threading.Thread(target=writer, args=(b" " * 5000 + b'{"C": [[1]]}',))
+    t.start()
+    with pytest.raises(InputError, match="more than 1000 bytes"):
+        mfmod.read_matrices(fifo)
+    t.join()
+
+
+@pytest.mark.parametrize(("name", "text", "message"), [
+    ("deep.toml", "x = " + "[" * 1000 + "]" * 1000, r"deep.toml: brackets nested deeper than 16"),
+    ("deep.json", '{"C": ' + "[" * 20 + "]" * 20 + "}", r"brackets nested deeper than 16"),
+    ("deep.toml", "C = [[1]]\nnote = '''" + "[" * 50 + "'''\n" + "x = " + "{a = " * 20 + "1"
+     + "}" * 20, r"deep.toml: brackets nested deeper than 16 levels \(line 3\)"),
+    ("big.toml", "C = [[" + "9" * 5000 + "]]", r"big.toml: not valid TOML: a number with too "
+     r"many digits$"),
+    ("big.json", '{"C": [[' + "9" * 5000 + "]]}", r"^C\[1\]\[1\]: formula '9999.*more than 400 "
+     r"digits$"),
+    ("big.toml", "C = [[" + "9" * 1500 + "]]", r"^C\[1\]\[1\]: number too large: more than 4096 "
+     r"bits$"),
+])
+def test_hostile_text_gives_one_clear_error(tmp_path, name, text, message):
+    with pytest.raises(InputError, match=message):
+        read_matrices(_write(tmp_path, name, text))
+
+
+def test_brackets_inside_strings_and_comments_do_not_count(tmp_path):
+    toml = ('# [[[[[[[[[[[[[[[[[[[[ a comment\nsource = "[[[[[[[[[[[[[[[[[[[[ \\" [["\n'
+            "note = '''\n" + "[" * 40 + "\n'''\nC = [[1]]\n")
+    assert read_matrices(_write(tmp_path, "ok.toml", toml)).C[0, 0] == 1
+    js = '{"source": "' + "[" * 40 + '\\" {{{{{{{{{{{{{{{{{{{", "C": [[1]]}'
+    assert read_matrices(_write(tmp_path, "ok.json", js)).source.startswith("[[[")

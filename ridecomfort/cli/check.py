@@ -31,8 +31,9 @@ def register(sub) -> None:
     p.add_argument("--symbolic", action="store_true",
                    help="compare exactly in the symbols of CONTRACT.md section 6")
     p.add_argument("--against", metavar="MATRICES",
-                   help="JSON or TOML file of M, B, C, Kh, Bh (numbers or formulas) to check "
-                   "against the energy derivation of the vehicle")
+                   help="M, B, C, Kh, Bh to check against the energy derivation of the vehicle: "
+                   "a JSON, TOML or LaTeX file (numbers or formulas), an .npz or .mat file, a "
+                   "CSV file of one matrix or a directory of them")
     p.add_argument("--family", type=_positive_int, metavar="N",
                    help="cross-check N random vehicles (2-4 axles, both models, both added-mass "
                    "kinds, with and without unsprung masses)")
@@ -83,9 +84,8 @@ def run(args: argparse.Namespace) -> int:
     vehicle = load_vehicle(args)
     if args.against:
         from ..derive.crosscheck import check_against
-        from ..io.matrixfile import read_matrices
 
-        report = check_against(vehicle, read_matrices(args.against), rtol=rtol)
+        report = check_against(vehicle, _read_against(args.against, vehicle), rtol=rtol)
         labels = ("given", "derived")
     else:
         from ..derive.crosscheck import crosscheck
@@ -97,6 +97,20 @@ def run(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(report_text(report, vehicle.name, labels, against=args.against))
     return 0 if report.agree else 1
+
+
+def _read_against(path: str, vehicle):
+    """The file of ``--against``, read with the vehicle's symbols and sizes.
+
+    Formulas may use only the vehicle's symbols (a typo is bad input, not a
+    disagreement), and the shapes and names are checked against the vehicle's
+    DOF and inputs before any entry is parsed.
+    """
+    from ..derive.parameters import parameters
+    from ..io.matrixfile import read_matrices
+
+    names = {s.name for s in parameters(vehicle, symbolic=True).values}
+    return read_matrices(path, allowed_names=names, dof=vehicle.dof, inputs=vehicle.inputs)
 
 
 def report_text(report, name: str, labels: tuple[str, str], *, against: str | None = None) -> str:

@@ -1,8 +1,22 @@
 """A file of matrices to check against: ``ridecomfort check --against MATRICES``.
 
-The file is JSON or TOML (by extension ``.json`` / ``.toml``; any other name
-is tried as JSON, then as TOML) with these keys, all optional but at least one
-matrix::
+The matrices of ``M q'' + B q' + C q = Kh h + Bh h'`` (C-1) from a paper, from
+another program or from this one, in any of these formats:
+
+=========  ==================================  =======================================
+format     recognised by                       read by
+=========  ==================================  =======================================
+JSON       ``.json``                           this module (the keys below)
+TOML       ``.toml``                           this module (the keys below)
+LaTeX      ``.tex``, ``.latex``                :mod:`ridecomfort.io.latex`
+CSV        ``.csv``, or a directory of them    :mod:`ridecomfort.io.exports`
+NumPy      ``.npz``                            :mod:`ridecomfort.io.exports`
+MATLAB     ``.mat`` (v4 to v7, not v7.3)       :mod:`ridecomfort.io.exports`
+=========  ==================================  =======================================
+
+Any other name is recognised by its content: a zip archive is ``.npz``, a
+``MATLAB`` header is ``.mat``, ``\begin{`` is LaTeX, else JSON and then TOML.
+Every format arrives at the same keys, all optional but at least one matrix::
 
     {
       "source": "paper eq. (5), transcribed as printed",   # free text
@@ -10,14 +24,18 @@ matrix::
       "dof": ["body.z", "body.roll", "body.pitch"],         # names of the rows
       "inputs": ["h1L", "h1R", "h2L", "h2R"],               # names of Kh/Bh columns
       "M": [[...], ...], "B": [...], "C": [...],            # square, n_dof rows
-      "Kh": [...], "Bh": [...]                              # n_dof rows, n_inputs columns
+      "Kh": [...], "Bh": [...],                             # n_dof rows, n_inputs columns
+      "method": "formal", "symbolic": false,                # as ridecomfort matrices
+      "sizes": {"n": 0, "p": 3, "m": 0}                     #   --format json writes them
     }
 
-of ``M q'' + B q' + C q = Kh h + Bh h'`` (C-1).  A matrix is a list of
-rows; an entry is a number or a formula string in the restricted grammar of
-:mod:`ridecomfort.io.formula` (``"2*(c1*a1 - c2*a2)"``, names of CONTRACT.md
-section 6).  An entry that the source does not give (a printed ``...``) is
-written ``"..."`` (or ``null`` in JSON): it is *missing*, not zero.
+so the output of ``ridecomfort matrices --format json`` reads back as it is.
+A matrix is a list of rows; an entry is a number or a formula string in the
+restricted grammar of :mod:`ridecomfort.io.formula` (``"2*(c1*a1 - c2*a2)"``,
+names of CONTRACT.md section 6).  An entry that the source does not give (a
+printed ``...``) is written ``"..."`` (or ``null`` in JSON): it is *missing*,
+not zero.  The report of ``ridecomfort check --format json`` lists
+disagreements, not matrices: it is refused with a message saying so.
 
 ``dof`` names the rows (and the columns of M, B, C) in the file's order;
 :func:`align` reorders the matrices to a vehicle's order with it.  Without
@@ -25,10 +43,30 @@ written ``"..."`` (or ``null`` in JSON): it is *missing*, not zero.
 
 Every matrix is returned as a :class:`sympy.ImmutableMatrix`, also when all
 its entries are numbers: numbers are kept exact (``0.1`` is 1/10, as in a
-formula), so one type serves symbolic and numeric checks alike;
-:meth:`MatrixFile.as_array` gives floats.  A missing entry is ``sympy.nan``
-in the matrix and False in :meth:`MatrixFile.known`, so a comparison that
-forgot the mask reports it as a disagreement, never as agreement.
+formula; a binary double is read from its shortest decimal form), so one type
+serves symbolic and numeric checks alike; :meth:`MatrixFile.as_array` gives
+floats.  A missing entry is ``sympy.nan`` in the matrix and False in
+:meth:`MatrixFile.known`, so a comparison that forgot the mask reports it as
+a disagreement, never as agreement.
+
+Limits (issue 12: a hostile file gives one clear error, in bounded time and memory)
+    ==========================  ========================================================
+    :data:`MAX_FILE_BYTES`      10 MB read at most, of a file, a device or a pipe: at
+                                most that many bytes plus one are read, whatever the
+                                file system says the size is
+    :data:`MAX_NESTING`         16 levels of brackets in JSON or TOML, counted before
+                                the parser runs (a matrices file needs 3)
+    :data:`MAX_DIMENSION`       1000 rows or columns of a matrix
+    :data:`MAX_ENTRIES`         100000 entries in all
+    :data:`MAX_FILE_TERMS`      50000 terms in all once the formulas are expanded
+    formulas                    the limits of :mod:`ridecomfort.io.formula`
+    :data:`MAX_PROBLEMS`        20 problems listed, then how many more there are
+    ==========================  ========================================================
+
+Shapes are checked before any entry is parsed: against each other and, when
+the caller gives the DOF (and input) names the matrices must describe,
+against those, so a wrong-size matrix is refused at once.  A file in which
+every entry is ``"..."`` gives nothing to compare and is refused.
 
 Problems are reported together, one line each, starting with the key's path
 with 1-based indices, as in vehicle files: ``C[2][3]: formula 'c1 ^ 2',
@@ -40,7 +78,7 @@ from __future__ import annotations
 import json
 import re
 import tomllib
-from collections.abc import Collection, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -53,21 +91,40 @@ __all__ = [
     "loads_matrices",
     "matrices_from_dict",
     "align",
+    "read_capped",
     "MATRIX_KEYS",
     "MISSING",
+    "FORMATS",
+    "MAX_FILE_BYTES",
+    "MAX_NESTING",
+    "MAX_DIMENSION",
+    "MAX_ENTRIES",
+    "MAX_FILE_TERMS",
+    "MAX_PROBLEMS",
 ]
 
 #: The matrices a file may hold, in C-1 order.
 MATRIX_KEYS = ("M", "B", "C", "Kh", "Bh")
 _SQUARE = ("M", "B", "C")
 _TEXT_KEYS = ("source", "note")
-_ALL_KEYS = (*MATRIX_KEYS, "dof", "inputs", *_TEXT_KEYS)
+_INFO_KEYS = ("method", "symbolic", "sizes")
+_ALL_KEYS = (*MATRIX_KEYS, "dof", "inputs", *_TEXT_KEYS, *_INFO_KEYS)
 
 #: How an entry that the source does not give is written (JSON also takes null).
 MISSING = "..."
 
 #: Largest file read, in bytes.
 MAX_FILE_BYTES = 10_000_000
+#: Deepest nesting of brackets and braces in a JSON or TOML file.
+MAX_NESTING = 16
+#: Most rows or columns of one matrix.
+MAX_DIMENSION = 1000
+#: Most entries in a file, all matrices together.
+MAX_ENTRIES = 100_000
+#: Most terms of the expanded formulas of a file, all entries together.
+MAX_FILE_TERMS = 50_000
+#: Most problems listed in one error (the rest are counted).
+MAX_PROBLEMS = 20
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 
@@ -93,6 +150,15 @@ class MatrixFile:
         Free text from the file.
     path : str or None
         Where the file was read from.
+    method : str or None
+        ``"formal"`` or ``"lagrange"`` in the output of ``ridecomfort matrices``.
+    symbolic : bool or None
+        The same output's flag.
+    sizes : tuple of int (n, p, m) or None
+        Block sizes the file states (n + p + m is its row count).
+    format : str or None
+        What the file was read as: ``"json"``, ``"toml"``, ``"latex"``, ``"csv"``,
+        ``"npz"`` or ``"mat"``.
     """
 
     M: Any = None
@@ -106,6 +172,10 @@ class MatrixFile:
     source: str | None = None
     note: str | None = None
     path: str | None = None
+    method: str | None = None
+    symbolic: bool | None = None
+    sizes: tuple[int, int, int] | None = None
+    format: str | None = None
 
     @property
     def given(self) -> tuple[str, ...]:
@@ -124,6 +194,12 @@ class MatrixFile:
             if getattr(self, k) is not None:
                 return getattr(self, k).shape[1]
         return None
+
+    @property
+    def entries_given(self) -> dict[str, int]:
+        """For each given matrix, how many entries the file gives (not ``"..."``)."""
+        return {k: getattr(self, k).shape[0] * getattr(self, k).shape[1]
+                - len(self.missing.get(k, ())) for k in self.given}
 
     @property
     def free_symbols(self) -> frozenset:
@@ -191,7 +267,7 @@ class MatrixFile:
         return out
 
 
-# -- reading -------------------------------------------------------------------
+# -- reading: the raw keys --------------------------------------------------------------
 
 
 class _Literal(str):
@@ -217,6 +293,26 @@ def _json_pairs(pairs):
     return out
 
 
+#: Strings and comments (skipped), and the brackets that nest, in JSON and TOML text.
+_NESTING_TOKENS = re.compile(
+    r'"""[\s\S]*?"""' r"|'''[\s\S]*?'''" r'|"(?:[^"\\\n]|\\.)*"' r"|'[^'\n]*'|#[^\n]*|[\[\]{}]")
+
+
+def _check_nesting(text: str, source: str) -> None:
+    """Refuse brackets nested deeper than MAX_NESTING before a recursive parser sees them."""
+    depth = 0
+    for match in _NESTING_TOKENS.finditer(text):
+        ch = match.group()
+        if ch in "[{":
+            depth += 1
+            if depth > MAX_NESTING:
+                line = text.count("\n", 0, match.start()) + 1
+                raise InputError(f"{source}: brackets nested deeper than {MAX_NESTING} levels "
+                                 f"(line {line}); a matrices file needs 3")
+        elif ch in "]}":
+            depth = max(depth - 1, 0)
+
+
 def _parse_json(text: str):
     return json.loads(text, parse_float=_Literal, parse_int=_Literal,
                       parse_constant=_NonFinite, object_pairs_hook=_json_pairs)
@@ -226,12 +322,120 @@ def _parse_toml(text: str):
     return tomllib.loads(text, parse_float=lambda s: _Literal(s.replace("_", "")))
 
 
+def _text(data: bytes, source: str) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{source}: cannot read the matrices file (UnicodeDecodeError: "
+                         f"{exc})") from None
+
+
+def _json_or_toml(text: str, fmt: str, source: str) -> tuple[Any, str]:
+    """The parsed document and the format it was read as."""
+    _check_nesting(text, source)
+    errors = []
+    if fmt in ("json", "auto"):
+        try:
+            return _parse_json(text), "json"
+        except InputError as exc:
+            raise InputError(f"{source}: {exc}") from None
+        except (json.JSONDecodeError, RecursionError) as exc:
+            errors.append(f"not valid JSON: {exc}")
+    if fmt in ("toml", "auto"):
+        try:
+            return _parse_toml(text), "toml"
+        except (tomllib.TOMLDecodeError, RecursionError) as exc:
+            errors.append(f"not valid TOML: {exc}")
+        except ValueError as exc:  # int() of a literal of more than 4300 digits
+            reason = "a number with too many digits" if "digits" in str(exc) else str(exc)
+            errors.append(f"not valid TOML: {reason}")
+    raise InputError(f"{source}: " + "; ".join(errors))
+
+
+def _read_text_format(fmt: str):
+    def read(data: bytes, source: str, stem: str) -> tuple[Any, str]:
+        return _json_or_toml(_text(data, source), fmt, source)
+
+    return read
+
+
+def _read_latex(data: bytes, source: str, stem: str) -> tuple[Any, str]:
+    from .latex import latex_matrices
+
+    return latex_matrices(_text(data, source), source=source, stem=stem), "latex"
+
+
+def _read_export(fmt: str):
+    def read(data: bytes, source: str, stem: str) -> tuple[Any, str]:
+        from . import exports
+
+        reader = {"csv": exports.csv_matrices, "npz": exports.npz_matrices,
+                  "mat": exports.mat_matrices}[fmt]
+        return reader(data, source=source, stem=stem), fmt
+
+    return read
+
+
+#: Format name -> reader of the raw bytes into the keys of a matrices file.
+_READERS: dict[str, Callable[[bytes, str, str], tuple[Any, str]]] = {
+    "json": _read_text_format("json"),
+    "toml": _read_text_format("toml"),
+    "auto": _read_text_format("auto"),
+    "latex": _read_latex,
+    "csv": _read_export("csv"),
+    "npz": _read_export("npz"),
+    "mat": _read_export("mat"),
+}
+
+#: File name endings and the format they are read as.
+FORMATS = {".json": "json", ".toml": "toml", ".tex": "latex", ".latex": "latex", ".csv": "csv",
+           ".npz": "npz", ".mat": "mat"}
+
+
+def _sniff(data: bytes) -> str:
+    """The format of a file whose name does not tell, from its first bytes."""
+    if data.startswith(b"PK\x03\x04"):
+        return "npz"
+    if data.startswith(b"MATLAB"):
+        return "mat"
+    if b"\\begin{" in data:
+        return "latex"
+    return "auto"
+
+
+def read_capped(path: str | Path, *, limit: int | None = None,
+                what: str = "matrices file") -> bytes:
+    """At most `limit` bytes of a file, a device or a pipe; more is an error.
+
+    Reads ``limit + 1`` bytes at the most (default :data:`MAX_FILE_BYTES`),
+    whatever the file system reports as its size, so a device that never ends
+    (``/dev/zero``) or reports size 0 is refused as well as a large file.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read, or holds more than `limit` bytes.
+    """
+    limit = MAX_FILE_BYTES if limit is None else limit
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read(limit + 1)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read the {what} ({exc.__class__.__name__}: "
+                         f"{exc.strerror or exc})") from None
+    if len(data) > limit:
+        raise InputError(f"{path}: more than {limit} bytes, at most {limit} read")
+    return data
+
+
 def loads_matrices(
     text: str,
     *,
     format: str = "json",
     symbols: Mapping[str, Any] | None = None,
     allowed_names: Collection[str] | None = None,
+    dof: Sequence[str] | None = None,
+    inputs: Sequence[str] | None = None,
     source_name: str = "<string>",
 ) -> MatrixFile:
     """Read a matrices file from text; see :func:`read_matrices`.
@@ -239,32 +443,20 @@ def loads_matrices(
     Parameters
     ----------
     text : str
-    format : {"json", "toml", "auto"}
+    format : {"json", "toml", "auto", "latex", "csv"}
         ``"auto"`` tries JSON, then TOML.
-    symbols, allowed_names
-        Passed to :func:`~ridecomfort.io.formula.parse_formula` for every entry.
+    symbols, allowed_names, dof, inputs
+        As for :func:`read_matrices`.
     source_name : str
         Named in syntax errors.
     """
-    if format not in ("json", "toml", "auto"):
-        raise InputError(f"format: expected 'json', 'toml' or 'auto', got {format!r}")
-    data = None
-    errors = []
-    if format in ("json", "auto"):
-        try:
-            data = _parse_json(text)
-        except InputError as exc:
-            raise InputError(f"{source_name}: {exc}") from None
-        except (json.JSONDecodeError, RecursionError) as exc:
-            errors.append(f"not valid JSON: {exc}")
-    if data is None and format in ("toml", "auto"):
-        try:
-            data = _parse_toml(text)
-        except (tomllib.TOMLDecodeError, RecursionError) as exc:
-            errors.append(f"not valid TOML: {exc}")
-    if data is None:
-        raise InputError(f"{source_name}: " + "; ".join(errors))
-    return matrices_from_dict(data, symbols=symbols, allowed_names=allowed_names)
+    if format not in ("json", "toml", "auto", "latex", "csv"):
+        raise InputError(f"format: expected 'json', 'toml', 'auto', 'latex' or 'csv', got "
+                         f"{format!r}")
+    data, fmt = _READERS[format](text.encode("utf-8"), source_name, "")
+    mf = matrices_from_dict(data, symbols=symbols, allowed_names=allowed_names, dof=dof,
+                            inputs=inputs, source=source_name)
+    return replace(mf, format=fmt)
 
 
 def read_matrices(
@@ -272,19 +464,27 @@ def read_matrices(
     *,
     symbols: Mapping[str, Any] | None = None,
     allowed_names: Collection[str] | None = None,
+    dof: Sequence[str] | None = None,
+    inputs: Sequence[str] | None = None,
 ) -> MatrixFile:
-    """Read a file of matrices (JSON or TOML) to check against.
+    """Read a file of matrices to check against.
 
     Parameters
     ----------
     path : str or Path
-        ``.json`` is read as JSON, ``.toml`` as TOML, anything else as JSON
-        and then TOML.  The format is in the module docstring.
+        A file in one of the formats of the module docstring (by its ending,
+        else by its content), or a directory of CSV files (``M.csv``, ...).
     symbols : mapping of str to sympy.Symbol, optional
         Symbols to use for the names in formulas (e.g. the vehicle's).
     allowed_names : collection of str, optional
         The only names formulas may use (default: any name, or the keys of
-        `symbols` when that is given).
+        `symbols` when that is given).  ``check --against`` passes the
+        vehicle's symbols, so a typo is bad input, not a disagreement.
+    dof, inputs : sequence of str, optional
+        The DOF (and road input) names the matrices must describe, e.g. a
+        vehicle's: the shapes, and the names the file gives, are checked
+        against them before any entry is parsed.  The matrices are returned in
+        the file's order all the same (:func:`align` reorders them).
 
     Returns
     -------
@@ -293,22 +493,32 @@ def read_matrices(
     Raises
     ------
     InputError
-        The file cannot be read, is not valid JSON/TOML, or breaks a rule; one
-        line per problem, each starting with the key's path (``C[2][3]: ...``).
+        The file cannot be read, is not valid in its format, is over a limit
+        or breaks a rule; one line per problem, each starting with the key's
+        path (``C[2][3]: ...``).
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> mf = read_matrices(files("ridecomfort.examples") / "paper-eq5-printed-C.json")
+    >>> mf.given, mf.dof
+    (('C',), ('body.z', 'body.roll', 'body.pitch'))
     """
     p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise InputError(f"{path}: file of {size} bytes, at most {MAX_FILE_BYTES} read")
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read the matrices file ({exc.__class__.__name__}: "
-                         f"{getattr(exc, 'strerror', None) or exc})") from None
-    fmt = {".json": "json", ".toml": "toml"}.get(p.suffix.lower(), "auto")
-    mf = loads_matrices(text, format=fmt, symbols=symbols, allowed_names=allowed_names,
-                        source_name=str(path))
-    return replace(mf, path=str(path))
+    if p.is_dir():
+        from .exports import csv_directory_matrices
+
+        data, fmt = csv_directory_matrices(p), "csv"
+    else:
+        raw = read_capped(p)
+        fmt = FORMATS.get(p.suffix.lower()) or _sniff(raw)
+        data, fmt = _READERS[fmt](raw, str(path), p.stem)
+    mf = matrices_from_dict(data, symbols=symbols, allowed_names=allowed_names, dof=dof,
+                            inputs=inputs, source=str(path))
+    return replace(mf, path=str(path), format=fmt)
+
+
+# -- validation -------------------------------------------------------------------------
 
 
 def _kind(value: Any) -> str:
@@ -330,72 +540,113 @@ def _kind(value: Any) -> str:
 
 
 class _Reader:
+    """Collects the problems of one file while its parts are read."""
+
     def __init__(self, symbols, allowed_names):
         self.symbols = symbols
-        self.allowed = allowed_names
+        if allowed_names is None and symbols is not None:
+            allowed_names = symbols.keys()
+        self.allowed = None if allowed_names is None else frozenset(allowed_names)
         self.problems: list[str] = []
+        self.count = 0
+        self.shape_problems = 0
+        self.terms = 0
 
-    def fail(self, where: str, message: str) -> None:
-        self.problems.append(f"{where}: {message}")
+    def fail(self, where: str, message: str, *, shape: bool = False) -> None:
+        self.count += 1
+        self.shape_problems += shape
+        if len(self.problems) < MAX_PROBLEMS:
+            self.problems.append(f"{where}: {message}")
+
+    def raise_problems(self) -> None:
+        if self.count:
+            lines = list(self.problems)
+            if self.count > len(lines):
+                lines.append(f"... and {self.count - len(lines)} more problems")
+            raise InputError("\n".join(lines))
 
     def entry(self, where: str, value: Any):
         """An entry's sympy value, or None when it is missing; records problems."""
         import sympy
 
-        from .formula import parse_formula
+        from .formula import build, exact_number, parse_tree
 
         if value is None or (_is_text(value) and value.strip() == MISSING):
             return None
         if isinstance(value, bool) or isinstance(value, _NonFinite):
             self.fail(where, f"expected a finite number or a formula string, got {_kind(value)}")
             return sympy.nan
-        if isinstance(value, float):  # from a mapping built in Python
+        if isinstance(value, float):  # from a mapping built in Python, or a binary file
+            if value != value or abs(value) == float("inf"):
+                self.fail(where, f"expected a finite number, got {value}")
+                return sympy.nan
             value = _Literal(repr(value))
-        if isinstance(value, int) and not isinstance(value, bool):
+        if isinstance(value, int):
             if value.bit_length() > 4096:
                 self.fail(where, "number too large: more than 4096 bits")
                 return sympy.nan
             return sympy.Integer(value)
-        if isinstance(value, _Literal):
-            if not _NUMBER.fullmatch(value):
-                self.fail(where, f"expected a finite number, got {value}")
-                return sympy.nan
-        elif not isinstance(value, str):
-            self.fail(where, f"expected a number or a formula string, got {_kind(value)}")
-            return sympy.nan
         try:
-            return parse_formula(str(value), symbols=self.symbols,
-                                 allowed_names=self.allowed)
+            if isinstance(value, _Literal):
+                if not _NUMBER.fullmatch(value):
+                    self.fail(where, f"expected a finite number, got {value}")
+                    return sympy.nan
+                number = exact_number(value)
+                return sympy.Rational(number.numerator, number.denominator)
+            if hasattr(value, "tree"):  # a LaTeX cell, read in its own notation
+                tree, text = value.tree(self.allowed)
+                if tree is None:
+                    return None
+            elif isinstance(value, str):
+                text = value
+                tree = parse_tree(text)
+            else:
+                self.fail(where, f"expected a number or a formula string, got {_kind(value)}")
+                return sympy.nan
+            expr, size = build(tree, text, symbols=self.symbols, allowed_names=self.allowed)
         except FormulaError as exc:
             self.fail(where, str(exc))
             return sympy.nan
+        self.terms += size.terms
+        return expr
 
-    def matrix(self, key: str, raw: Any):
-        """(ImmutableMatrix, missing set), or None after recording a problem."""
-        import sympy
-
+    def shape(self, key: str, raw: Any) -> tuple[int, int] | None:
+        """(rows, columns) of a list of rows, or None after recording a problem."""
         if not isinstance(raw, list) or not raw:
             got = "an empty list" if isinstance(raw, list) else _kind(raw)
-            self.fail(key, f"expected a non-empty list of rows, got {got}")
+            self.fail(key, f"expected a non-empty list of rows, got {got}", shape=True)
+            return None
+        if len(raw) > MAX_DIMENSION:
+            self.fail(key, f"has {len(raw)} rows, at most {MAX_DIMENSION} read", shape=True)
             return None
         width = None
         ok = True
         for r, row in enumerate(raw, start=1):
             if not isinstance(row, list) or not row:
                 got = "an empty list" if isinstance(row, list) else _kind(row)
-                self.fail(f"{key}[{r}]", f"expected a non-empty list of entries, got {got}")
+                self.fail(f"{key}[{r}]", f"expected a non-empty list of entries, got {got}",
+                          shape=True)
                 ok = False
                 continue
             if width is None:
                 width = len(row)
             elif len(row) != width:
-                self.fail(f"{key}[{r}]", f"has {len(row)} entries, row 1 has {width}")
+                self.fail(f"{key}[{r}]", f"has {len(row)} entries, row 1 has {width}", shape=True)
                 ok = False
         if not ok:
             return None
-        if key in _SQUARE and len(raw) != width:
-            self.fail(key, f"must be square, got {len(raw)} rows of {width} entries")
+        if width > MAX_DIMENSION:
+            self.fail(key, f"has {width} columns, at most {MAX_DIMENSION} read", shape=True)
             return None
+        if key in _SQUARE and len(raw) != width:
+            self.fail(key, f"must be square, got {len(raw)} rows of {width} entries", shape=True)
+            return None
+        return len(raw), width
+
+    def matrix(self, key: str, raw: list):
+        """(ImmutableMatrix, missing set) of a list of rows whose shape is checked."""
+        import sympy
+
         rows = []
         missing = set()
         for r, row in enumerate(raw):
@@ -413,6 +664,9 @@ class _Reader:
         if not isinstance(raw, list):
             self.fail(key, f"expected a list of names, got {_kind(raw)}")
             return None
+        if len(raw) > MAX_DIMENSION:
+            self.fail(key, f"has {len(raw)} names, at most {MAX_DIMENSION} read")
+            return None
         seen: dict[str, int] = {}
         ok = True
         for i, name in enumerate(raw, start=1):
@@ -425,70 +679,162 @@ class _Reader:
             else:
                 seen[name] = i
         if ok and count is not None and len(raw) != count:
-            self.fail(key, f"has {len(raw)} names, {what} {count}")
+            self.fail(key, f"has {len(raw)} names, {what} {count}", shape=True)
             ok = False
-        return tuple(raw) if ok else None
+        return tuple(str(n) for n in raw) if ok else None
+
+    def against(self, key: str, have: tuple[str, ...] | None, count: int,
+                want: Sequence[str], what: str) -> None:
+        """Rows (or columns) named `have`, or `count` of them unnamed, against `want`."""
+        want = tuple(want)
+        if have is None:
+            if count != len(want):
+                if what == "DOF":
+                    self.fail(key, f"has {count} rows, the vehicle has {len(want)} DOF "
+                              f"({', '.join(want)}); add a 'dof' list to name the rows", shape=True)
+                else:
+                    self.fail(key, f"has {count} columns, the vehicle has {len(want)} inputs "
+                              f"({', '.join(want)}); add an 'inputs' list to name them", shape=True)
+            return
+        try:
+            _permutation(have, want, "dof" if what == "DOF" else "inputs", what)
+        except InputError as exc:
+            where, _, message = str(exc).partition(": ")
+            self.fail(where, message, shape=True)
+
+    def sizes(self, raw: Any, n_dof: int | None) -> tuple[int, int, int] | None:
+        if not isinstance(raw, Mapping) or set(raw) != {"n", "p", "m"}:
+            keys = f" with keys {', '.join(map(str, raw))}" if isinstance(raw, Mapping) else ""
+            self.fail("sizes", f"expected a table of n, p and m, got {_kind(raw)}{keys}")
+            return None
+        out = []
+        for k in ("n", "p", "m"):
+            v = raw[k]
+            if isinstance(v, _Literal) and v.isdigit() and len(v) < 6:
+                v = int(v)
+            if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= MAX_DIMENSION:
+                self.fail(f"sizes.{k}", f"expected a whole number >= 0, got {_kind(raw[k])}")
+                return None
+            out.append(v)
+        if n_dof is not None and sum(out) != n_dof:
+            self.fail("sizes", f"n + p + m = {sum(out)}, the matrices have {n_dof} rows")
+            return None
+        return tuple(out)
+
+
+_REPORT_KEYS = {"agree", "mismatches"}
 
 
 def matrices_from_dict(
-    data: Mapping[str, Any],
+    data: Any,
     *,
     symbols: Mapping[str, Any] | None = None,
     allowed_names: Collection[str] | None = None,
+    dof: Sequence[str] | None = None,
+    inputs: Sequence[str] | None = None,
+    source: str = "matrices file",
 ) -> MatrixFile:
     """Validate a mapping with the keys of a matrices file into a MatrixFile.
 
     Entries may be numbers (int, float: a float is read from its shortest
     decimal form, ``0.1`` as 1/10), formula strings, ``"..."`` or None
-    (missing).  See :func:`read_matrices`.
+    (missing).  The shapes (and, with `dof` and `inputs`, the sizes and names
+    against a vehicle's) are checked before any entry is parsed.  See
+    :func:`read_matrices`; `source` names the file in file-level errors.
     """
     if not isinstance(data, Mapping):
-        raise InputError(f"matrices file: expected a table of keys, got {_kind(data)}")
+        if data is None:
+            raise InputError(f"{source}: holds null, not a table of matrices; expected keys "
+                             "such as \"C\": [[...], ...] (as 'ridecomfort matrices --format "
+                             "json' writes)")
+        raise InputError(f"{source}: expected a table of keys, got {_kind(data)}")
+    if _REPORT_KEYS <= set(data) and not any(k in data for k in MATRIX_KEYS):
+        raise InputError(f"{source}: is a report of 'ridecomfort check --format json', which "
+                         "lists disagreements, not matrices; check against the output of "
+                         "'ridecomfort matrices --format json' instead")
     rd = _Reader(symbols, allowed_names)
     for key in data:
         if key not in _ALL_KEYS:
-            rd.fail(str(key), f"unknown key; expected {', '.join(_ALL_KEYS)}")
-    found = {}
-    missing = {}
+            hint = " (here C is the stiffness matrix and B the damping matrix)" \
+                if key == "K" else ""
+            rd.fail(str(key), f"unknown key; expected {', '.join(_ALL_KEYS)}{hint}")
+
+    # 1. shapes, names and sizes: no entry is parsed yet
+    shapes: dict[str, tuple[int, int]] = {}
     for key in MATRIX_KEYS:
         if key in data:
-            got = rd.matrix(key, data[key])
+            got = rd.shape(key, data[key])
             if got is not None:
-                found[key], missing[key] = got
+                shapes[key] = got
     if not any(k in data for k in MATRIX_KEYS):
         rd.fail("matrices file", f"no matrix given; expected at least one of "
-                f"{', '.join(MATRIX_KEYS)}")
+                f"{', '.join(MATRIX_KEYS)}", shape=True)
+    total = sum(r * c for r, c in shapes.values())
+    if total > MAX_ENTRIES:
+        rd.fail("matrices file", f"has {total} entries, at most {MAX_ENTRIES} read", shape=True)
+        rd.raise_problems()
 
     n_dof = None
     first = None
-    for key, mat in found.items():
+    for key, (rows, _) in shapes.items():
         if n_dof is None:
-            n_dof, first = mat.shape[0], key
-        elif mat.shape[0] != n_dof:
-            rd.fail(key, f"has {mat.shape[0]} rows, {first} has {n_dof}")
-    if "Kh" in found and "Bh" in found and found["Kh"].shape[1] != found["Bh"].shape[1]:
-        rd.fail("Bh", f"has {found['Bh'].shape[1]} columns, Kh has {found['Kh'].shape[1]}")
+            n_dof, first = rows, key
+        elif rows != n_dof:
+            rd.fail(key, f"has {rows} rows, {first} has {n_dof}", shape=True)
+    if "Kh" in shapes and "Bh" in shapes and shapes["Kh"][1] != shapes["Bh"][1]:
+        rd.fail("Bh", f"has {shapes['Bh'][1]} columns, Kh has {shapes['Kh'][1]}", shape=True)
 
-    dof = inputs = None
+    names: dict[str, tuple[str, ...] | None] = {}
     if "dof" in data:
-        dof = rd.names("dof", data["dof"], n_dof, "the matrices have rows:")
+        names["dof"] = rd.names("dof", data["dof"], n_dof, "the matrices have rows:")
+    road = [k for k in ("Kh", "Bh") if k in data]
+    n_in = shapes[road[0]][1] if road and road[0] in shapes else None
     if "inputs" in data:
-        road = [k for k in ("Kh", "Bh") if k in data]
         if not road:
             rd.fail("inputs", "names the columns of Kh and Bh, but neither is given")
-        n_in = found[road[0]].shape[1] if road and road[0] in found else None
-        inputs = rd.names("inputs", data["inputs"], n_in, f"{road[0] if road else 'Kh'} has "
-                          "columns:")
-    texts = {}
+        names["inputs"] = rd.names("inputs", data["inputs"], n_in,
+                                   f"{road[0] if road else 'Kh'} has columns:")
+    if dof is not None and n_dof is not None and not rd.count:
+        rd.against(first, names.get("dof"), n_dof, dof, "DOF")
+    if inputs is not None and n_in is not None and not rd.count:
+        rd.against(road[0], names.get("inputs"), n_in, inputs, "inputs")
+
+    info: dict[str, Any] = {}
     for key in _TEXT_KEYS:
         if key in data:
             if _is_text(data[key]):
-                texts[key] = str(data[key])
+                info[key] = str(data[key])
             else:
                 rd.fail(key, f"expected a string, got {_kind(data[key])}")
-    if rd.problems:
-        raise InputError("\n".join(rd.problems))
-    return MatrixFile(**found, dof=dof, inputs=inputs, missing=missing, **texts)
+    if "method" in data:
+        if _is_text(data["method"]) and data["method"].strip():
+            info["method"] = str(data["method"])
+        else:
+            rd.fail("method", f"expected a string, got {_kind(data['method'])}")
+    if "symbolic" in data:
+        if isinstance(data["symbolic"], bool):
+            info["symbolic"] = data["symbolic"]
+        else:
+            rd.fail("symbolic", f"expected true or false, got {_kind(data['symbolic'])}")
+    if "sizes" in data:
+        info["sizes"] = rd.sizes(data["sizes"], n_dof)
+    if rd.shape_problems:  # do not parse what cannot be compared
+        rd.raise_problems()
+
+    # 2. the entries (the problems above, if any, are listed with theirs)
+    found = {}
+    missing = {}
+    for key in shapes:
+        found[key], missing[key] = rd.matrix(key, data[key])
+    if rd.terms > MAX_FILE_TERMS:
+        rd.fail("matrices file", f"the formulas expand to more than {MAX_FILE_TERMS} terms "
+                "in all, over the file's term limit")
+    rd.raise_problems()
+    if all(len(missing[k]) == shapes[k][0] * shapes[k][1] for k in shapes):
+        raise InputError(f"{source}: every entry is '{MISSING}' (not given): nothing to "
+                         "compare")
+    return MatrixFile(**found, dof=names.get("dof"), inputs=names.get("inputs"),
+                      missing=missing, **info)
 
 
 # -- reordering ----------------------------------------------------------------
