@@ -157,7 +157,7 @@ BAD = [
      r"^C\[3\]\[3\]: formula 'c1 \^ 2', column 4: unexpected '\^': use \*\* for powers$"),
     ({"C": [["c1", "__import__('os')"], [0, 1]]},
      r"^C\[1\]\[2\]: formula .*column 1: names must start with a letter"),
-    ({"C": [[""]]}, r"^C\[1\]\[1\]: formula '', at the end: empty formula"),
+    ({"C": [[""]]}, r"^C\[1\]\[1\]: empty: write 0, or '...' for an entry not given$"),
     ({"C": [[1]], "dof": ["body.z", "body.roll"]},
      r"^dof: has 2 names, the matrices have rows: 1$"),
     ({"C": [[1, 0], [0, 1]], "dof": ["body.z", "body.z"]},

@@ -2,7 +2,9 @@
 
 ====================  ==============================================================
 :mod:`.formula`       the restricted formula grammar (no eval, no sympify of user text)
-:mod:`.matrixfile`    matrices from a paper or another program (JSON, TOML)
+:mod:`.matrixfile`    matrices from a paper or another program, in any format below
+:mod:`.latex`         matrices in LaTeX as this program and papers write them
+:mod:`.exports`       ``.npz``, ``.mat`` and CSV files of matrices, both ways
 :mod:`.formats`       text, JSON, LaTeX and HTML renderers of matrices and systems
 ====================  ==============================================================
 """

@@ -113,31 +113,40 @@ def system_json(system: LinearSystem) -> dict[str, Any]:
     return out
 
 
-def _latex_entry(value: Any) -> str:
+def _latex_entry(value: Any, digits: int = 6) -> str:
     if isinstance(value, int | float | np.floating | np.integer):
         v = float(value)
         if v == 0:
             return "0"
-        mant, _, exp = f"{v:.6g}".partition("e")
+        mant, _, exp = f"{v:.{digits}g}".partition("e")
         return f"{mant} \\times 10^{{{int(exp)}}}" if exp else mant
-    import sympy
-
-    return sympy.latex(value)
+    return latex_expr(value)
 
 
-def matrix_latex(mat) -> str:
-    """A ``bmatrix`` environment."""
-    rows = [" & ".join(_latex_entry(v) for v in row) for row in _grid(mat)]
+def matrix_latex(mat, digits: int = 6) -> str:
+    """A ``bmatrix`` environment; numbers to `digits` significant digits."""
+    rows = [" & ".join(_latex_entry(v, digits) for v in row) for row in _grid(mat)]
     return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
 
 
+#: Significant digits of the numbers of ``matrices --format latex``: 12, so that the
+#: file reads back within 5e-13 of each entry (``check --against`` agrees at its rtol).
+LATEX_DIGITS = 12
+
+
 def system_latex(system: LinearSystem) -> str:
-    """M, B, C, Kh, Bh as LaTeX ``bmatrix`` equations, with the DOF order as a comment."""
+    """M, B, C, Kh, Bh as LaTeX ``bmatrix`` equations, with the DOF order as a comment.
+
+    Symbols are written as the paper writes them (:func:`latex_name`: ``c_{g1}``,
+    ``e_{Y1}``), numbers to :data:`LATEX_DIGITS` significant digits; the comments
+    ``% q = [...]`` and ``% h = [...]`` name the rows and the road inputs, so
+    :mod:`ridecomfort.io.latex` reads the text back.
+    """
     parts = [f"% q = [{', '.join(system.dof)}]", f"% h = [{', '.join(system.inputs)}]",
              f"% blocks: n = {system.n}, p = {system.p}, m = {system.m}"]
     for name in ("M", "B", "C", "Kh", "Bh"):
         tex = "K_h" if name == "Kh" else "B_h" if name == "Bh" else name
-        parts.append(f"\\[\n{tex} = {matrix_latex(system.matrix(name))}\n\\]")
+        parts.append(f"\\[\n{tex} = {matrix_latex(system.matrix(name), LATEX_DIGITS)}\n\\]")
     return "\n".join(parts) + "\n"
 
 

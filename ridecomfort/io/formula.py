@@ -69,7 +69,7 @@ import difflib
 import keyword
 import math
 from collections.abc import Collection, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
@@ -85,6 +85,8 @@ __all__ = [
     "exact_number",
     "check_names",
     "closest_name",
+    "InfixParser",
+    "formula_error",
     "Node",
     "TreeSize",
     "MAX_LENGTH",
@@ -197,15 +199,19 @@ def _excerpt(text: str) -> str:
     return repr(text if len(text) <= 60 else text[:57] + "...")
 
 
-def _fail(text: str, pos: int, message: str) -> FormulaError:
+def formula_error(text: str, pos: int, message: str, what: str = "formula") -> FormulaError:
+    """``formula 'c1 ^ 2', column 4: message``, with ``position`` and ``text`` attributes."""
     if pos >= len(text):
         where = "at the end"
     else:
         where = f"column {pos + 1}"
-    err = FormulaError(f"formula {_excerpt(text)}, {where}: {message}")
+    err = FormulaError(f"{what} {_excerpt(text)}, {where}: {message}")
     err.position = pos
     err.text = text
     return err
+
+
+_fail = formula_error
 
 
 @dataclass(frozen=True)
@@ -332,50 +338,44 @@ def exact_number(literal: str) -> Fraction:
     return Fraction(value, 10 ** (-exponent))
 
 
-class _Parser:
-    def __init__(self, text: str):
-        self.text = text
-        self.tokens = _tokenize(text)
+class InfixParser:
+    """The operator levels shared by the formula and the LaTeX grammars.
+
+    ``sum := product (('+' | '-') product)*``, ``product := unary (('*' | '/')
+    unary)*``, ``unary := ('+' | '-') unary | operand``, building :class:`Node`
+    trees with nesting counted against :data:`MAX_DEPTH`.  A subclass sets
+    ``tokens`` (each with ``kind``, ``text`` and ``pos``; operators have kind
+    ``"op"``, and ``*`` and ``/`` stand for every product and quotient sign of
+    its notation), ``text`` and ``what`` (the word errors start with), and
+    implements :meth:`operand`, the level below ``unary``.
+    """
+
+    what = "formula"
+    tokens: list
+    text: str
+
+    def __init__(self) -> None:
         self.i = 0
         self.depth = -1  # the formula's own level is not nesting
 
-    # -- token helpers ---------------------------------------------------------
     @property
-    def tok(self) -> _Token:
+    def tok(self):
         return self.tokens[self.i]
 
     def at(self, *ops: str) -> bool:
         return self.tok.kind == "op" and self.tok.text in ops
 
-    def fail(self, tok: _Token, message: str) -> FormulaError:
-        return _fail(self.text, tok.pos, message)
+    def fail(self, tok, message: str) -> FormulaError:
+        return _fail(self.text, tok.pos, message, self.what)
 
-    def enter(self, tok: _Token) -> None:
+    def enter(self, tok) -> None:
         """Count one level of nesting (a parenthesis, a sign or a power's right side)."""
         self.depth += 1
         if self.depth > MAX_DEPTH:
             raise self.fail(tok, f"nesting deeper than {MAX_DEPTH} levels")
 
-    # -- grammar ---------------------------------------------------------------
-    def parse(self) -> Node:
-        if self.tok.kind == "end":
-            raise self.fail(self.tok, "empty formula: expected a number or a name")
-        tree = self.sum()
-        tok = self.tok
-        if tok.kind != "end":
-            raise self.fail(tok, self.after_operand(tok))
-        return tree
-
-    def after_operand(self, tok: _Token) -> str:
-        """Message for a token that cannot follow a complete operand."""
-        got = _describe(tok)
-        if tok.text == "(":
-            return "expected an operator, got '(': calls are not allowed (write c1*(...))"
-        if tok.text == ")":
-            return "unmatched ')'"
-        if tok.kind in ("name", "num"):
-            return f"expected an operator (+ - * / **), got {got} (write a*b, not a b)"
-        return f"expected an operator (+ - * / **), got {got}"
+    def operand(self) -> Node:
+        raise NotImplementedError
 
     def sum(self) -> Node:
         first = self.product()
@@ -407,9 +407,40 @@ class _Parser:
                 self.i += 1
                 operand = self.unary()
                 return operand if tok.text == "+" else Node("neg", (operand,), pos=tok.pos)
-            return self.power()
+            return self.operand()
         finally:
             self.depth -= 1
+
+
+class _Parser(InfixParser):
+    def __init__(self, text: str):
+        super().__init__()
+        self.text = text
+        self.tokens = _tokenize(text)
+
+    # -- grammar ---------------------------------------------------------------
+    def parse(self) -> Node:
+        if self.tok.kind == "end":
+            raise self.fail(self.tok, "empty formula: expected a number or a name")
+        tree = self.sum()
+        tok = self.tok
+        if tok.kind != "end":
+            raise self.fail(tok, self.after_operand(tok))
+        return tree
+
+    def after_operand(self, tok: _Token) -> str:
+        """Message for a token that cannot follow a complete operand."""
+        got = _describe(tok)
+        if tok.text == "(":
+            return "expected an operator, got '(': calls are not allowed (write c1*(...))"
+        if tok.text == ")":
+            return "unmatched ')'"
+        if tok.kind in ("name", "num"):
+            return f"expected an operator (+ - * / **), got {got} (write a*b, not a b)"
+        return f"expected an operator (+ - * / **), got {got}"
+
+    def operand(self) -> Node:
+        return self.power()
 
     def power(self) -> Node:
         base = self.atom()
@@ -537,7 +568,8 @@ def measure(tree: Node, text: str) -> TreeSize:
     """
     count = [0]
 
-    def visit(node: Node, level: int) -> TreeSize:
+    def visit(node: Node, level: int) -> tuple:
+        # (nodes, depth, degree, terms, bits, constant): plain tuples, this runs per node
         count[0] += 1
         if count[0] > MAX_NODES:
             raise _fail(text, node.pos, f"more than {MAX_NODES} numbers, names and operations: "
@@ -546,85 +578,81 @@ def measure(tree: Node, text: str) -> TreeSize:
             raise _fail(text, node.pos, f"nesting deeper than {MAX_DEPTH} levels")
         kind = node.kind
         if kind == "num":
-            value = node.value
-            size = TreeSize(1, 1, Fraction(0), 1, _bits(value), value)
-        elif kind == "name":
-            size = TreeSize(1, 1, Fraction(1), 1, 0, None)
-        else:
-            parts = [visit(a, level + 1) for a in node.args]
-            size = _combine(node, parts, text)
-            if size.constant is not None:  # exact, not the estimate
-                size = replace(size, bits=_bits(size.constant))
-        if size.degree > MAX_DEGREE:
-            raise _fail(text, node.pos, f"expands to degree {_show_fraction(size.degree)}, over "
+            return (1, 1, 0, 1, _bits(node.value), node.value)
+        if kind == "name":
+            return (1, 1, 1, 1, 0, None)
+        size = _combine(node, [visit(a, level + 1) for a in node.args], text)
+        if size[2] > MAX_DEGREE:
+            raise _fail(text, node.pos, f"expands to degree {_show_number(size[2])}, over "
                         f"the degree limit {MAX_DEGREE}")
-        if size.terms > MAX_TERMS:
+        if size[3] > MAX_TERMS:
             raise _fail(text, node.pos, f"expands to more than {MAX_TERMS} terms, over the "
                         "term limit")
-        if size.bits > MAX_NUMBER_BITS:
+        if size[4] > MAX_NUMBER_BITS:
             raise _fail(text, node.pos, f"number too large: more than {MAX_NUMBER_BITS} bits")
         return size
 
-    return visit(tree, 0)
+    nodes, depth, degree, terms, bits, constant = visit(tree, 0)
+    return TreeSize(nodes, depth, Fraction(degree), terms, bits, constant)
 
 
-def _show_fraction(value: Fraction) -> str:
+def _show_number(value) -> str:
+    value = Fraction(value)
     return str(value.numerator) if value.denominator == 1 else f"{float(value):g}"
 
 
-def _combine(node: Node, parts: list[TreeSize], text: str) -> TreeSize:
-    nodes = 1 + sum(p.nodes for p in parts)
-    depth = 1 + max(p.depth for p in parts)
+def _combine(node: Node, parts: list[tuple], text: str) -> tuple:
+    """The sizes of an operation from those of its operands (see :class:`TreeSize`)."""
+    nodes = 1 + sum(p[0] for p in parts)
+    depth = 1 + max(p[1] for p in parts)
     kind = node.kind
-    consts = [p.constant for p in parts]
-    known = all(c is not None for c in consts)
+    consts = [p[5] for p in parts]
+    known = None not in consts
     if kind == "add":
-        return TreeSize(nodes, depth, max(p.degree for p in parts),
-                        min(sum(p.terms for p in parts), MAX_TERMS + 1),
-                        max(p.bits for p in parts) + len(parts).bit_length(),
-                        sum(consts, Fraction(0)) if known else None)
+        constant = sum(consts) if known else None
+        bits = _bits(constant) if known else max(p[4] for p in parts) + len(parts).bit_length()
+        return (nodes, depth, max(p[2] for p in parts),
+                min(sum(p[3] for p in parts), MAX_TERMS + 1), bits, constant)
     if kind == "mul":
         terms = 1
         for p in parts:
-            terms = min(terms * p.terms, MAX_TERMS + 1)
-        constant = None
+            terms = min(terms * p[3], MAX_TERMS + 1)
         if known:
             constant = Fraction(1)
             for c in consts:
                 constant *= c
-        return TreeSize(nodes, depth, sum((p.degree for p in parts), Fraction(0)), terms,
-                        sum(p.bits for p in parts) + terms.bit_length(), constant)
-    (inner,) = parts[:1]
+            return (nodes, depth, 0, 1, _bits(constant), constant)
+        return (nodes, depth, sum(p[2] for p in parts), terms,
+                sum(p[4] for p in parts) + terms.bit_length(), None)
+    inner = parts[0]
     if kind == "neg":
-        return TreeSize(nodes, depth, inner.degree, inner.terms, inner.bits,
-                        -inner.constant if known else None)
+        return (nodes, depth, inner[2], inner[3], inner[4], -inner[5] if known else None)
     if kind == "inv":
-        if known and inner.constant == 0:
+        if known and inner[5] == 0:
             raise _fail(text, node.pos, "division by zero")
-        return TreeSize(nodes, depth, inner.degree, inner.terms, inner.bits,
-                        1 / inner.constant if known else None)
+        return (nodes, depth, inner[2], inner[3], inner[4], 1 / inner[5] if known else None)
     if kind == "pow":
         base, exp = parts
-        e = exp.constant
+        e = exp[5]
         if e is None:
             raise _fail(text, node.pos, "the exponent must be a number (a matrix entry is a "
                         "polynomial or a ratio of polynomials in the parameters)")
         if abs(e) > MAX_EXPONENT:
-            raise _fail(text, node.pos, f"exponent {_show_fraction(e)} is larger than "
+            raise _fail(text, node.pos, f"exponent {_show_number(e)} is larger than "
                         f"{MAX_EXPONENT} in size")
         k = math.floor(abs(e))
-        constant = None
-        if base.constant is not None:
-            if base.constant == 0 and e < 0:
+        if base[5] is not None:
+            if base[5] == 0 and e < 0:
                 raise _fail(text, node.pos, "division by zero (0 to a negative power)")
             if e.denominator == 1:
-                if base.bits * k > MAX_NUMBER_BITS:
+                if base[4] * k > MAX_NUMBER_BITS:
                     raise _fail(text, node.pos, f"number too large: more than "
                                 f"{MAX_NUMBER_BITS} bits")
-                constant = base.constant ** int(e)
-        terms = _terms_of_power(base.terms, k)
-        bits = base.bits * max(k, 1) + k * max(base.terms - 1, 0).bit_length()
-        return TreeSize(nodes, depth, base.degree * abs(e), terms, bits, constant)
+                constant = base[5] ** int(e)
+                return (nodes, depth, 0, 1, _bits(constant), constant)
+        e_size = abs(e) if e.denominator != 1 else abs(e.numerator)
+        bits = base[4] * max(k, 1) + k * max(base[3] - 1, 0).bit_length()
+        return (nodes, depth, base[2] * e_size, _terms_of_power(base[3], k), bits, None)
     raise AssertionError(f"unknown node kind {kind!r}")
 
 

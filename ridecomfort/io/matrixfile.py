@@ -586,6 +586,12 @@ class _Reader:
                 self.fail(where, "number too large: more than 4096 bits")
                 return sympy.nan
             return sympy.Integer(value)
+        if _is_text(value):
+            if not value.strip():
+                self.fail(where, f"empty: write 0, or '{MISSING}' for an entry not given")
+                return sympy.nan
+            if _NUMBER.fullmatch(value.strip()):  # a number as text (CSV): read it directly
+                value = _Literal(value.strip())
         try:
             if isinstance(value, _Literal):
                 if not _NUMBER.fullmatch(value):

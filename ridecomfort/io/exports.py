@@ -1,0 +1,646 @@
+"""M, B, C, Kh, Bh for other tools: NumPy ``.npz``, MATLAB ``.mat`` and CSV, both ways.
+
+``ridecomfort matrices --format npz|mat|csv -o PATH`` writes these files, and
+``ridecomfort check --against PATH`` reads them back (with the same files from
+MATLAB, Adams or a colleague's code), through
+:func:`ridecomfort.io.matrixfile.read_matrices`.
+
+Layouts (the names are those of C-1: ``M q'' + B q' + C q = Kh h + Bh h'``)
+
+``.npz`` (:func:`numpy.savez`)
+    float64 arrays ``M``, ``B``, ``C`` (n_dof x n_dof) and ``Kh``, ``Bh``
+    (n_dof x n_inputs); ``dof`` and ``inputs``, 1-D arrays of strings (numpy
+    ``str_``, never objects, so ``numpy.load(path)`` needs no pickle);
+    ``sizes``, the int64 array ``[n, p, m]``; ``method``, a 0-d string.
+``.mat`` (:func:`scipy.io.savemat`, MATLAB 5 format, read by MATLAB and Octave)
+    double matrices ``M``, ``B``, ``C``, ``Kh``, ``Bh``; ``dof`` and
+    ``inputs``, 1 x n cell arrays of char vectors (``dof{1}`` is ``'a1.z'``);
+    ``sizes = [n p m]``; ``method``, a char vector.
+CSV (a directory)
+    ``PATH/M.csv``, ``B.csv``, ``C.csv``, ``Kh.csv``, ``Bh.csv``, one per
+    matrix.  The top-left cell is the matrix's name, the rest of the first row
+    the column names (DOF, or road inputs for Kh and Bh), the first column the
+    row DOF names::
+
+        C,body.z,body.pitch
+        body.z,66000.0,-10230.0
+        body.pitch,-10230.0,124000.0
+
+    Numbers are written in the shortest form that reads back to the same
+    double (``repr``); symbolic entries as formulas (``2*a1*c1 - 2*a2*c2``).
+
+Symbolic matrices go to CSV (formulas in the cells) but not to ``.npz`` or
+``.mat``, which hold numbers: that is refused with a message naming the
+formats that take formulas.
+
+Reading accepts, besides the files above:
+
+- a ``.npz`` or ``.mat`` file with any of the keys of a matrices file
+  (:mod:`ridecomfort.io.matrixfile`); a MATLAB file's names may be a cell array
+  of char vectors or a char matrix (rows padded with blanks).  Object arrays
+  and pickles are refused (``allow_pickle=False``); every array's header (shape,
+  type) is read and checked before its data; a compressed MATLAB variable is
+  inflated at most :data:`MAX_INFLATED_BYTES`; MATLAB v7.3 (HDF5) is refused
+  with the option to save it readably (``save -v7``);
+- a single CSV file of one matrix, laid out as above, or plain numbers
+  without names (rows and columns then in the vehicle's order), e.g. from
+  MATLAB's ``writematrix``.  The matrix is named by the top-left cell, or by
+  the file name (``C.csv``, ``kh.csv``); ``,``, ``;`` or tab separate the cells
+  (the first of them found in the first line), a UTF-8 byte-order mark is
+  skipped, lines starting with ``#`` are comments, ``...`` marks an entry not
+  given, and an empty cell is an error (write 0);
+- a directory holding some of ``M.csv`` ... ``Bh.csv``; rows (and columns)
+  may come in another order in each file, as long as they name the same DOF.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import re
+import struct
+import zipfile
+import zlib
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..exceptions import InputError
+from .matrixfile import MATRIX_KEYS, MAX_DIMENSION, MAX_FILE_BYTES, read_capped
+
+if TYPE_CHECKING:
+    from ..model.system import LinearSystem
+
+__all__ = [
+    "write_npz",
+    "write_mat",
+    "write_csv",
+    "write_export",
+    "EXPORTS",
+    "npz_matrices",
+    "mat_matrices",
+    "csv_matrices",
+    "csv_directory_matrices",
+    "MAX_INFLATED_BYTES",
+]
+
+#: Most bytes a compressed MATLAB file may inflate to.
+MAX_INFLATED_BYTES = 50_000_000
+#: Most arrays (variables) read from one .npz or .mat file.
+MAX_ARRAYS = 32
+#: Longest name (DOF, input) or text read from a binary file, in characters.
+MAX_NAME_CHARS = 10_000
+
+_SQUARE = ("M", "B", "C")
+_NAME_KEYS = ("dof", "inputs")
+_TEXT_KEYS = ("method", "source", "note")
+
+
+# -- writing -----------------------------------------------------------------------------
+
+
+def _numeric(system: LinearSystem, fmt: str) -> dict[str, np.ndarray]:
+    if system.symbolic:
+        raise InputError(f"{fmt}: holds numbers, not formulas; write symbolic matrices as "
+                         "JSON, LaTeX or CSV, or drop --symbolic")
+    return {k: np.array(system.matrix(k), dtype=float) for k in MATRIX_KEYS}
+
+
+def _open_for_writing(path: str | Path, fmt: str):
+    try:
+        return open(path, "wb")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot write the {fmt} file ({exc.strerror or exc})") from None
+
+
+def write_npz(system: LinearSystem, path: str | Path) -> tuple[Path, ...]:
+    """Write M, B, C, Kh, Bh with their names to a NumPy ``.npz`` file at exactly `path`.
+
+    Parameters
+    ----------
+    system : LinearSystem
+        A numeric system (symbolic ones are refused: the file holds numbers).
+    path : str or Path
+        Written as given (no ``.npz`` is appended).
+
+    Returns
+    -------
+    tuple of Path
+        The file written.
+
+    Examples
+    --------
+    >>> import numpy as np, tempfile, pathlib
+    >>> from ridecomfort.derive.assembly import assemble
+    >>> from ridecomfort.examples import load_example
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "car.npz"
+    >>> _ = write_npz(assemble(load_example("car")), path)
+    >>> with np.load(path) as f:
+    ...     f["C"].shape, list(f["dof"][:2])
+    ((8, 8), ['a1.z', 'body.z'])
+    """
+    arrays = _numeric(system, "npz")
+    arrays.update(dof=np.array(system.dof, dtype=str), inputs=np.array(system.inputs, dtype=str),
+                  sizes=np.array([system.n, system.p, system.m], dtype=np.int64),
+                  method=np.array(system.method, dtype=str))
+    with _open_for_writing(path, "npz") as fh:
+        np.savez(fh, **arrays)
+    return (Path(path),)
+
+
+def _cell(names: tuple[str, ...]) -> np.ndarray:
+    out = np.empty((1, len(names)), dtype=object)
+    for i, name in enumerate(names):
+        out[0, i] = name
+    return out
+
+
+def write_mat(system: LinearSystem, path: str | Path) -> tuple[Path, ...]:
+    """Write M, B, C, Kh, Bh with their names to a MATLAB/Octave ``.mat`` file (format 5).
+
+    ``dof`` and ``inputs`` are cell arrays of char vectors, ``sizes`` is
+    ``[n p m]``, ``method`` a char vector; the file is written at exactly
+    `path`.  Symbolic systems are refused.
+
+    Returns
+    -------
+    tuple of Path
+        The file written.
+    """
+    from scipy.io import savemat
+
+    arrays: dict[str, Any] = dict(_numeric(system, "mat"))
+    arrays.update(dof=_cell(system.dof), inputs=_cell(system.inputs),
+                  sizes=np.array([[system.n, system.p, system.m]], dtype=float),
+                  method=system.method)
+    with _open_for_writing(path, "mat") as fh:
+        savemat(fh, arrays, format="5", oned_as="row")
+    return (Path(path),)
+
+
+def _csv_entry(value: Any, symbolic: bool) -> str:
+    return str(value) if symbolic else repr(float(value))
+
+
+def write_csv(system: LinearSystem, path: str | Path) -> tuple[Path, ...]:
+    """Write ``M.csv``, ``B.csv``, ``C.csv``, ``Kh.csv``, ``Bh.csv`` into the directory `path`.
+
+    The directory is created if needed.  Each file has the matrix name in its
+    top-left cell, the column names in its first row and the row names in its
+    first column (module docstring); numeric entries read back to the same
+    doubles, symbolic ones are formulas.
+
+    Returns
+    -------
+    tuple of Path
+        The five files, in C-1 order.
+    """
+    directory = Path(path)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"{path}: cannot make the directory for the CSV files "
+                         f"({exc.strerror or exc}); CSV export writes one file per matrix "
+                         "into a directory") from None
+    written = []
+    for name in MATRIX_KEYS:
+        mat = system.matrix(name)
+        cols = system.dof if name in _SQUARE else system.inputs
+        target = directory / f"{name}.csv"
+        try:
+            with open(target, "w", encoding="utf-8", newline="") as fh:
+                out = csv.writer(fh, lineterminator="\n")
+                out.writerow([name, *cols])
+                for i, row in enumerate(system.dof):
+                    out.writerow([row, *(_csv_entry(mat[i, j], system.symbolic)
+                                         for j in range(len(cols)))])
+        except OSError as exc:
+            raise InputError(f"{target}: cannot write ({exc.strerror or exc})") from None
+        written.append(target)
+    return tuple(written)
+
+
+#: Export format -> writer(system, path) returning the files written.
+EXPORTS: dict[str, Callable[[Any, str | Path], tuple[Path, ...]]] = {
+    "npz": write_npz,
+    "mat": write_mat,
+    "csv": write_csv,
+}
+
+
+def write_export(system: LinearSystem, fmt: str, path: str | Path) -> tuple[Path, ...]:
+    """Write `system` in export format `fmt` (``"npz"``, ``"mat"`` or ``"csv"``) at `path`."""
+    if fmt not in EXPORTS:
+        raise InputError(f"format: expected one of {', '.join(EXPORTS)}, got {fmt!r}")
+    return EXPORTS[fmt](system, path)
+
+
+# -- reading: checks shared by the binary formats -----------------------------------------
+
+
+def _check_numeric(source: str, key: str, shape: tuple[int, ...], kind: str) -> None:
+    if kind == "O":
+        raise InputError(f"{source}: {key}: an object array; refused (reading it would need "
+                         "pickle): save numbers as a float array")
+    if kind == "c":
+        raise InputError(f"{source}: {key}: complex numbers; the matrices are real")
+    if kind not in "fiu":
+        raise InputError(f"{source}: {key}: expected an array of numbers, got dtype kind "
+                         f"{kind!r}")
+    if len(shape) != 2:
+        raise InputError(f"{source}: {key}: expected a 2-D array, got shape {shape}")
+    if max(shape) > MAX_DIMENSION or min(shape) < 1:
+        raise InputError(f"{source}: {key}: shape {shape}; each side must be 1 to "
+                         f"{MAX_DIMENSION}")
+
+
+def _rows(array: np.ndarray) -> list[list[Any]]:
+    """Python numbers (float, or int for integer arrays) by rows."""
+    if array.dtype.kind == "f":
+        array = array.astype(float)
+    return array.tolist()
+
+
+# -- .npz --------------------------------------------------------------------------------
+
+
+def _npz_header(fp, source: str, key: str) -> tuple[tuple[int, ...], np.dtype]:
+    fmt = np.lib.format
+    try:
+        version = fmt.read_magic(fp)
+        if version == (1, 0):
+            shape, _, dtype = fmt.read_array_header_1_0(fp)
+        elif version == (2, 0):
+            shape, _, dtype = fmt.read_array_header_2_0(fp)
+        else:
+            raise ValueError(f"array format version {version} is not read")
+    except ValueError as exc:
+        raise InputError(f"{source}: {key}: not a readable .npy array ({exc})") from None
+    return tuple(shape), dtype
+
+
+def _check_npz_array(source: str, key: str, shape: tuple[int, ...], dtype: np.dtype) -> None:
+    kind = dtype.kind
+    if key in MATRIX_KEYS:
+        _check_numeric(source, key, shape, kind)
+    elif key in _NAME_KEYS:
+        if kind not in "US" or len(shape) != 1 or shape[0] > MAX_DIMENSION:
+            raise InputError(f"{source}: {key}: expected a 1-D array of strings, got dtype "
+                             f"{dtype.str!r} and shape {shape}")
+    elif key in _TEXT_KEYS:
+        if kind not in "US" or shape != ():
+            raise InputError(f"{source}: {key}: expected a string, got dtype {dtype.str!r} "
+                             f"and shape {shape}")
+    elif key == "sizes":
+        if kind not in "iu" or shape != (3,):
+            raise InputError(f"{source}: sizes: expected 3 integers n, p, m, got dtype "
+                             f"{dtype.str!r} and shape {shape}")
+    elif key == "symbolic":
+        if kind != "b" or shape != ():
+            raise InputError(f"{source}: symbolic: expected a 0-d bool, got dtype "
+                             f"{dtype.str!r} and shape {shape}")
+    if kind in "US" and dtype.itemsize > 4 * MAX_NAME_CHARS:
+        raise InputError(f"{source}: {key}: strings of more than {MAX_NAME_CHARS} characters")
+
+
+def _text_value(value: Any, source: str, key: str) -> str:
+    if isinstance(value, bytes):
+        try:
+            return value.decode("utf-8")
+        except UnicodeDecodeError:
+            raise InputError(f"{source}: {key}: not UTF-8 text") from None
+    return str(value)
+
+
+def npz_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
+    """The keys of a matrices file from the bytes of a ``.npz`` archive.
+
+    Each array's header is read and checked (shape, dtype: numbers for the
+    matrices, strings for the names, no objects) before its data; the data is
+    read with ``allow_pickle=False``.  Unknown keys are passed on to be
+    refused by name.
+    """
+    try:
+        archive = zipfile.ZipFile(io.BytesIO(data))
+    except (zipfile.BadZipFile, ValueError) as exc:
+        raise InputError(f"{source}: not a .npz (zip) archive ({exc})") from None
+    out: dict[str, Any] = {}
+    with archive:
+        infos = archive.infolist()
+        if len(infos) > MAX_ARRAYS:
+            raise InputError(f"{source}: holds {len(infos)} arrays, at most {MAX_ARRAYS} read")
+        for info in infos:
+            if not info.filename.endswith(".npy") or info.is_dir():
+                raise InputError(f"{source}: {info.filename}: not a .npy array")
+            key = info.filename[:-4]
+            if key in out:
+                raise InputError(f"{source}: {key}: given twice")
+            known = key in MATRIX_KEYS or key in (*_NAME_KEYS, *_TEXT_KEYS, "sizes",
+                                                    "symbolic")
+            if not known:
+                out[key] = None  # refused by name with the keys that are read
+                continue
+            try:
+                with archive.open(info) as fp:  # the header first: shape and type
+                    shape, dtype = _npz_header(fp, source, key)
+                _check_npz_array(source, key, shape, dtype)
+                with archive.open(info) as fp:  # then the data, as large as the header says
+                    array = np.lib.format.read_array(fp, allow_pickle=False)
+            except (zipfile.BadZipFile, zlib.error, OSError, EOFError, ValueError) as exc:
+                raise InputError(f"{source}: {key}: cannot be read ({exc})") from None
+            out[key] = _npz_value(array, key, source)
+    return out
+
+
+def _npz_value(array: np.ndarray, key: str, source: str) -> Any:
+    if key in MATRIX_KEYS:
+        return _rows(array)
+    if key in _NAME_KEYS:
+        return [_text_value(v, source, f"{key}[{i + 1}]") for i, v in enumerate(array.tolist())]
+    if key in _TEXT_KEYS:
+        return _text_value(array.item(), source, key)
+    if key == "sizes":
+        n, p, m = (int(v) for v in array.tolist())
+        return {"n": n, "p": p, "m": m}
+    return bool(array.item())
+
+
+# -- .mat --------------------------------------------------------------------------------
+
+_MAT_NUMERIC = {"double", "single", "int8", "uint8", "int16", "uint16", "int32", "uint32",
+                "int64", "uint64", "sparse"}
+
+
+def _check_inflated(data: bytes, source: str) -> None:
+    """Refuse a MATLAB 5 file whose compressed variables inflate beyond the bound."""
+    if len(data) < 128 or data[126:128] not in (b"IM", b"MI"):
+        return  # a format 4 file: nothing is compressed
+    order = "<" if data[126:128] == b"IM" else ">"
+    pos, budget = 128, MAX_INFLATED_BYTES
+    while pos + 8 <= len(data):
+        dtype, nbytes = struct.unpack_from(order + "II", data, pos)
+        if dtype >> 16:  # a small data element: 4 bytes of data in the tag itself
+            pos += 8
+            continue
+        if dtype == 15:  # miCOMPRESSED
+            inflate = zlib.decompressobj()
+            try:
+                got = inflate.decompress(data[pos + 8:pos + 8 + nbytes], budget + 1)
+            except zlib.error as exc:
+                raise InputError(f"{source}: a compressed variable cannot be inflated "
+                                 f"({exc})") from None
+            budget -= len(got)
+            if budget < 0 or inflate.unconsumed_tail:
+                raise InputError(f"{source}: compressed variables inflate to more than "
+                                 f"{MAX_INFLATED_BYTES} bytes, at most that read")
+        pos += 8 + nbytes
+
+
+def _mat_names(value: Any, cls: str, source: str, key: str) -> list[str]:
+    """A cell array of char vectors, or a char matrix, as a list of names."""
+    if cls == "char":
+        return [str(v).rstrip() for v in np.atleast_1d(value).tolist()]
+    if value.ndim != 2 or min(value.shape) > 1:
+        raise InputError(f"{source}: {key}: expected a 1 x n cell array, got shape "
+                         f"{value.shape}")
+    names = []
+    for i, item in enumerate(value.ravel(), start=1):
+        if not (isinstance(item, np.ndarray) and item.dtype.kind == "U" and item.size <= 1):
+            raise InputError(f"{source}: {key}{{{i}}}: expected a char vector, got "
+                             f"{type(item).__name__}")
+        names.append(str(item.item()) if item.size else "")
+    return names
+
+
+def mat_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
+    """The keys of a matrices file from the bytes of a MATLAB ``.mat`` file (v4 to v7).
+
+    The variables' headers (names, shapes, classes) are read first with
+    :func:`scipy.io.whosmat` and checked; compressed variables are inflated at
+    most :data:`MAX_INFLATED_BYTES`; only the known variables are then loaded.
+    Structs, objects, function handles and MATLAB string arrays are refused.
+    """
+    from scipy import io as sio
+
+    try:
+        variables = sio.whosmat(io.BytesIO(data))
+    except NotImplementedError:
+        raise InputError(f"{source}: a MATLAB v7.3 (HDF5) file is not read; save it with "
+                         "save(..., '-v7')") from None
+    except Exception as exc:  # noqa: BLE001 - scipy raises many kinds on a corrupt file
+        raise InputError(f"{source}: not a readable MATLAB file ({exc.__class__.__name__}: "
+                         f"{exc})") from None
+    if len(variables) > MAX_ARRAYS:
+        raise InputError(f"{source}: holds {len(variables)} variables, at most {MAX_ARRAYS} "
+                         "read")
+    _check_inflated(data, source)
+    out: dict[str, Any] = {}
+    load = []
+    for key, shape, cls in variables:
+        if key in MATRIX_KEYS:
+            if cls not in _MAT_NUMERIC:
+                raise InputError(f"{source}: {key}: expected a numeric matrix, got class {cls}")
+            _check_numeric(source, key, tuple(shape), "f")
+        elif key in _NAME_KEYS:
+            if cls not in ("cell", "char") or max(shape, default=0) > MAX_DIMENSION:
+                hint = " (a MATLAB string array: save the names as a cell array of char " \
+                    "vectors, {'body.z', ...})" if cls in ("opaque", "object") else ""
+                raise InputError(f"{source}: {key}: expected a cell array of char vectors, "
+                                 f"got class {cls} of shape {tuple(shape)}{hint}")
+        elif key in (*_TEXT_KEYS, "sizes", "symbolic"):
+            want = {"sizes": _MAT_NUMERIC, "symbolic": {"logical"}}.get(key, {"char"})
+            if cls not in want or np.prod(shape) > MAX_NAME_CHARS:
+                raise InputError(f"{source}: {key}: expected {' or '.join(sorted(want))}, got "
+                                 f"class {cls} of shape {tuple(shape)}")
+        else:
+            out[key] = None  # refused by name with the keys that are read
+            continue
+        load.append(key)
+    try:
+        values = sio.loadmat(io.BytesIO(data), variable_names=load, chars_as_strings=True,
+                             squeeze_me=False) if load else {}
+    except Exception as exc:  # noqa: BLE001 - as above
+        raise InputError(f"{source}: not a readable MATLAB file ({exc.__class__.__name__}: "
+                         f"{exc})") from None
+    classes = {key: cls for key, _, cls in variables}
+    for key in load:
+        out[key] = _mat_value(values[key], key, classes[key], source)
+    return out
+
+
+def _mat_value(value: Any, key: str, cls: str, source: str) -> Any:
+    if key in MATRIX_KEYS:
+        if hasattr(value, "toarray"):  # sparse
+            value = value.toarray()
+        if np.iscomplexobj(value):
+            raise InputError(f"{source}: {key}: complex numbers; the matrices are real")
+        return _rows(np.asarray(value))
+    if key in _NAME_KEYS:
+        return _mat_names(value, cls, source, key)
+    if key in _TEXT_KEYS:
+        return " ".join(str(v) for v in np.atleast_1d(value).tolist())
+    if key == "sizes":
+        flat = np.asarray(value, dtype=float).ravel().tolist()
+        if len(flat) != 3 or any(v != int(v) for v in flat):
+            raise InputError(f"{source}: sizes: expected [n p m], got {flat}")
+        return dict(zip("npm", (int(v) for v in flat), strict=True))
+    return bool(np.asarray(value).ravel()[0])
+
+
+# -- CSV ---------------------------------------------------------------------------------
+
+#: File names (without .csv, in any case) and the matrix they hold.
+_CSV_NAMES = {k.lower(): k for k in MATRIX_KEYS}
+_PLAIN_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+_NON_FINITE = {"nan", "+nan", "-nan", "inf", "+inf", "-inf", "infinity", "+infinity",
+               "-infinity"}
+
+
+def _cells(text: str, source: str) -> list[list[str]]:
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        raise InputError(f"{source}: no rows: expected a CSV table of one matrix")
+    delimiter = next((d for d in ",;\t" if d in lines[0]), ",")
+    try:
+        rows = list(csv.reader(lines, delimiter=delimiter, strict=True))
+    except csv.Error as exc:
+        raise InputError(f"{source}: not valid CSV ({exc})") from None
+    return [[cell.strip() for cell in row] for row in rows]
+
+
+def _csv_value(cell: str) -> Any:
+    if cell.lower() in _NON_FINITE:
+        return float(cell.lower().replace("infinity", "inf"))
+    return cell
+
+
+def _csv_table(data: bytes, source: str, stem: str
+               ) -> tuple[str, list[list[Any]], list[str] | None, list[str] | None]:
+    """(matrix name, rows of entries, row names, column names) of one CSV file."""
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{source}: cannot read the CSV file (UnicodeDecodeError: "
+                         f"{exc})") from None
+    rows = _cells(text, source)
+    from_stem = _CSV_NAMES.get(stem.lower())
+    plain = all(_PLAIN_NUMBER.fullmatch(c) or c.lower() in _NON_FINITE for c in rows[0])
+    if plain:  # numbers only: rows and columns in the vehicle's order
+        name, row_names, col_names, body = from_stem, None, None, rows
+    else:
+        corner = rows[0][0]
+        name = corner if corner in MATRIX_KEYS else from_stem
+        if corner in MATRIX_KEYS and from_stem and from_stem != corner:
+            raise InputError(f"{source}: the top-left cell names {corner}, the file name "
+                             f"{from_stem}")
+        col_names = rows[0][1:]
+        body = [row[1:] for row in rows[1:]]
+        row_names = [row[0] for row in rows[1:]]
+        if not body:
+            raise InputError(f"{source}: a header row and no matrix rows")
+    if name is None:
+        raise InputError(f"{source}: which matrix is this? Put M, B, C, Kh or Bh in the "
+                         "top-left cell, or name the file C.csv (M.csv, ...)")
+    widths = {len(r) for r in body}
+    if col_names is not None:
+        widths.add(len(col_names))
+    if len(widths) > 1:
+        raise InputError(f"{source}: rows of {', '.join(map(str, sorted(widths)))} cells; "
+                         "every row must have as many as the first")
+    if len(body) > MAX_DIMENSION or max(widths) > MAX_DIMENSION:
+        raise InputError(f"{source}: {len(body)} x {max(widths)} cells, at most "
+                         f"{MAX_DIMENSION} rows or columns read")
+    entries = [[_csv_value(c) for c in row] for row in body]
+    return name, entries, row_names, col_names
+
+
+def _reorder_columns(name: str, entries, rows: list[str], cols: list[str], source: str):
+    """Square matrices: the columns put in the order of the rows (same names, any order)."""
+    if len(set(cols)) != len(cols):
+        raise InputError(f"{source}: the columns of {name} name a DOF twice: {', '.join(cols)}")
+    return _conform(entries, cols, rows, f"{source}: the columns of {name} are", rows=False,
+                    cols=True, other="its rows are")
+
+
+def csv_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
+    """The keys of a matrices file from one CSV file holding one matrix (module docstring)."""
+    name, entries, rows, cols = _csv_table(data, source, stem)
+    out: dict[str, Any] = {}
+    if rows is not None:
+        out["dof"] = rows
+        if name in _SQUARE:
+            entries = _reorder_columns(name, entries, rows, cols, source)
+        else:
+            out["inputs"] = cols
+    out[name] = entries
+    return out
+
+
+def _conform(entries, have: list[str], want: list[str], what: str, *, rows: bool,
+             cols: bool, other: str = "the first file has"):
+    """Rows and/or columns named `have` put in the order `want` (the same names)."""
+    if sorted(have) != sorted(want):
+        raise InputError(f"{what} {', '.join(have)}; {other} {', '.join(want)}")
+    if have == want:
+        return entries
+    index = [have.index(w) for w in want]
+    if rows:
+        entries = [entries[i] for i in index]
+    if cols:
+        entries = [[row[j] for j in index] for row in entries]
+    return entries
+
+
+def csv_directory_matrices(path: str | Path) -> dict[str, Any]:
+    """The keys of a matrices file from a directory of ``M.csv`` ... ``Bh.csv``.
+
+    Other files in the directory are left alone.  All files together are read
+    at most :data:`~ridecomfort.io.matrixfile.MAX_FILE_BYTES`.  Files that name
+    their rows may order them differently; they are put in the order of the
+    first file (M, B, C, Kh, Bh order).
+    """
+    directory = Path(path)
+    try:
+        files = sorted((p for p in directory.iterdir()
+                        if p.suffix.lower() == ".csv" and p.stem.lower() in _CSV_NAMES),
+                       key=lambda p: MATRIX_KEYS.index(_CSV_NAMES[p.stem.lower()]))
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read the directory ({exc.strerror or exc})") from None
+    if not files:
+        raise InputError(f"{path}: a directory without M.csv, B.csv, C.csv, Kh.csv or Bh.csv")
+    seen = [_CSV_NAMES[p.stem.lower()] for p in files]
+    twice = {k for k in seen if seen.count(k) > 1}
+    if twice:
+        raise InputError(f"{path}: more than one file for {', '.join(sorted(twice))} (names "
+                         "differ only in case)")
+    out: dict[str, Any] = {}
+    budget = MAX_FILE_BYTES
+    dof = inputs = None
+    named = None
+    for p in files:
+        data = read_capped(p, limit=budget, what="CSV file")
+        budget -= len(data)
+        name, entries, rows, cols = _csv_table(data, str(p), p.stem)
+        if named is None:
+            named = rows is not None
+        elif named != (rows is not None):
+            raise InputError(f"{p}: names its rows and columns and {files[0].name} does not, or "
+                             "the other way round: name them in all files or in none")
+        if rows is not None:
+            if name in _SQUARE:
+                entries = _reorder_columns(name, entries, rows, cols, str(p))
+            dof = dof or rows
+            entries = _conform(entries, rows, dof, f"{p}: rows", rows=True,
+                               cols=name in _SQUARE)
+            if name not in _SQUARE:
+                inputs = inputs or cols
+                entries = _conform(entries, cols, inputs, f"{p}: columns", rows=False,
+                                   cols=True)
+        out[name] = entries
+    if dof is not None:
+        out["dof"] = dof
+    if inputs is not None:
+        out["inputs"] = inputs
+    return out
