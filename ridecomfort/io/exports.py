@@ -525,6 +525,14 @@ def _csv_table(data: bytes, source: str, stem: str
         raise InputError(f"{source}: cannot read the CSV file (UnicodeDecodeError: "
                          f"{exc})") from None
     rows = _cells(text, source)
+    widths = sorted({len(r) for r in rows})
+    if len(widths) > 1:
+        raise InputError(f"{source}: rows of {', '.join(map(str, widths[:-1]))} and "
+                         f"{widths[-1]} cells; every row must have as many as the first "
+                         f"({len(rows[0])})")
+    if len(rows) > MAX_DIMENSION + 1 or widths[0] > MAX_DIMENSION + 1:
+        raise InputError(f"{source}: {len(rows)} rows of {widths[0]} cells, at most "
+                         f"{MAX_DIMENSION} rows or columns read")
     from_stem = _CSV_NAMES.get(stem.lower())
     plain = all(_PLAIN_NUMBER.fullmatch(c) or c.lower() in _NON_FINITE for c in rows[0])
     if plain:  # numbers only: rows and columns in the vehicle's order
@@ -543,15 +551,6 @@ def _csv_table(data: bytes, source: str, stem: str
     if name is None:
         raise InputError(f"{source}: which matrix is this? Put M, B, C, Kh or Bh in the "
                          "top-left cell, or name the file C.csv (M.csv, ...)")
-    widths = {len(r) for r in body}
-    if col_names is not None:
-        widths.add(len(col_names))
-    if len(widths) > 1:
-        raise InputError(f"{source}: rows of {', '.join(map(str, sorted(widths)))} cells; "
-                         "every row must have as many as the first")
-    if len(body) > MAX_DIMENSION or max(widths) > MAX_DIMENSION:
-        raise InputError(f"{source}: {len(body)} x {max(widths)} cells, at most "
-                         f"{MAX_DIMENSION} rows or columns read")
     entries = [[_csv_value(c) for c in row] for row in body]
     return name, entries, row_names, col_names
 
