@@ -248,7 +248,7 @@ def _tokens(text: str) -> list[_Tok]:
     """Split a LaTeX entry into tokens; spacing and sizing commands are dropped."""
     out: list[_Tok] = []
     i, n = 0, len(text)
-    after_sup = False  # LaTeX: ^23 is ^{2}3, one character only
+    single = 0  # arguments still read as one character: ^23 is ^{2}3, \frac12 is 1/2
     while i < n:
         ch = text[i]
         if ch in " \t\r\n~":
@@ -258,7 +258,8 @@ def _tokens(text: str) -> list[_Tok]:
         digit = ch.isascii() and ch.isdigit() or (ch == "." and text[i + 1:i + 2].isdigit())
         if digit or (ch.isascii() and ch.isalpha()):
             kind, pattern = ("num", _NUMBER) if digit else ("name", _RUN)
-            end = i + 1 if after_sup else pattern.match(text, i).end()
+            end = i + 1 if single else pattern.match(text, i).end()
+            single = max(single - 1, 0)
             out.append(_Tok(kind, text[i:end], i))
             i = end
         elif ch == "." and text.startswith("...", i):
@@ -287,6 +288,8 @@ def _tokens(text: str) -> list[_Tok]:
                 out.append(_Tok("name", name, start))
             elif name in ("frac", "dfrac", "tfrac", "sqrt") or name in _NAME_COMMANDS:
                 out.append(_Tok("cmd", name, start))
+                single = {"sqrt": 1}.get(name, 2) if name not in _NAME_COMMANDS else 0
+                continue
             elif name == "\\":
                 raise _fail(text, start, "'\\\\' ends a row: it cannot stand inside an entry")
             else:
@@ -295,7 +298,7 @@ def _tokens(text: str) -> list[_Tok]:
             out.append(_Tok("op", ch, i))
             i += 1
             if ch == "^":
-                after_sup = True
+                single = 1
                 continue
         elif ch in "([{":
             out.append(_Tok("open", ch, i))
@@ -312,7 +315,8 @@ def _tokens(text: str) -> list[_Tok]:
             raise _fail(text, i, f"unexpected {ch!r}" + (f": {what[ch]}" if ch in what else ""))
         else:
             raise _fail(text, i, f"unexpected character {ch!r}")
-        after_sup = False
+        if not out or out[-1].kind not in ("num", "name"):
+            single = 0  # a group, an operator: the one-character arguments are over
     out.append(_Tok("end", "", n))
     return out
 
@@ -409,6 +413,9 @@ class _Parser(InfixParser):
             self.depth -= 1
 
     def braced(self, cmd: _Tok) -> Node:
+        """An argument of \\frac or \\sqrt: a braced group, or one digit or letter."""
+        if self.tok.kind in ("num", "name") and len(self.tok.text) == 1:
+            return self.atom()
         if not (self.tok.kind == "open" and self.tok.text == "{"):
             raise self.fail(self.tok, f"expected '{{' after \\{cmd.text}")
         return self.group()
