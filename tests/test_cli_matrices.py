@@ -158,3 +158,95 @@ def test_equations_text_and_latex(capsys):
     assert "m_{1} \\ddot{z}_{a1}" in out
     code, out, _ = run(capsys, "equations", "--example", "half-car", "--numeric")
     assert code == 0 and "95*a1.z''" in out
+
+
+# -- outputs that travel: every format back through check --against ---------------------------
+
+_FILES = {"json": "m.json", "latex": "m.tex", "npz": "m.npz", "mat": "m.mat", "csv": "m-csv"}
+
+
+_FORMATS = [(fmt, []) for fmt in _FILES] + [(fmt, ["--symbolic"]) for fmt in ("json", "latex",
+                                                                              "csv")]
+
+
+@pytest.mark.parametrize("name", example_names())
+@pytest.mark.parametrize(("fmt", "symbolic"), _FORMATS,
+                         ids=[f"{f}-{'symbolic' if s else 'numeric'}" for f, s in _FORMATS])
+def test_every_output_checks_back_against_the_derivation(cli, tmp_path, name, fmt, symbolic):
+    """npz and mat hold numbers; the other formats also formulas."""
+    path = str(tmp_path / _FILES[fmt])
+    status, out, err = cli("matrices", "--example", name, *symbolic, "--format", fmt, "-o", path)
+    assert (status, err) == (0, "")
+    assert out.endswith(f"written to {path}\n") or f"written to {path} (M.csv" in out
+    status, out, err = cli("check", "--example", name, "--against", path)
+    assert (status, err) == (0, ""), out
+    assert out.rstrip().endswith("AGREE")
+    assert ("exact, symbolic" in out) == bool(symbolic)
+    assert out.count("entries compared: agree") == 5
+
+
+def test_the_json_on_stdout_checks_back_as_it_is(cli, tmp_path):
+    status, out, _ = cli("matrices", "--example", "bus", "--method", "lagrange", "--format",
+                         "json")
+    assert status == 0 and {"method", "symbolic", "sizes"} <= json.loads(out).keys()
+    (tmp_path / "bus.json").write_text(out)
+    status, out, err = cli("check", "--example", "bus", "--against", str(tmp_path / "bus.json"))
+    assert (status, err) == (0, "") and out.rstrip().endswith("AGREE")
+
+
+def test_a_check_report_is_not_a_matrices_file(cli, tmp_path):
+    status, out, _ = cli("check", "--example", "car", "--format", "json")
+    (tmp_path / "report.json").write_text(out)
+    status, _, err = cli("check", "--example", "car", "--against", str(tmp_path / "report.json"))
+    assert status == 2
+    assert "is a report of 'ridecomfort check --format json', which lists disagreements, not " \
+        "matrices" in err
+
+
+def test_another_vehicle_s_matrices_are_refused_by_size(cli, tmp_path):
+    path = str(tmp_path / "truck.npz")
+    assert cli("matrices", "-o", path)[0] == 0
+    status, _, err = cli("check", "--example", "car", "--against", path)
+    assert status == 2 and "ridecomfort: error: dof: not in the vehicle: a2.z, a2.roll" in err
+
+
+def test_a_typo_in_a_formula_is_bad_input_naming_the_vehicle_s_symbols(cli, tmp_path):
+    path = tmp_path / "C.json"
+    rows = [["0"] * 5 for _ in range(5)]
+    rows[0][0] = "ccl"
+    path.write_text(json.dumps({"C": rows}))
+    status, out, err = cli("check", "--example", "paper-4-wheel", "--against", str(path))
+    assert (status, out) == (2, "")
+    assert "C[1][1]: formula 'ccl', column 1: unknown name 'ccl' (did you mean 'cc1'?): " \
+        "expected one of Ix, Iy, M, a1, a2, b1, b2, bc1, bc2, c1, c2, cc1, cc2" in err
+
+
+def test_output_format_from_the_ending_of_o(cli, tmp_path):
+    for ending, check in ((".npz", lambda p: np.load(p)["C"].shape == (8, 8)),
+                          (".mat", lambda p: __import__("scipy.io").io.whosmat(p)),
+                          (".json", lambda p: json.loads(open(p).read())["sizes"]),
+                          (".tex", lambda p: "\\begin{bmatrix}" in open(p).read())):
+        path = str(tmp_path / f"car{ending}")
+        assert cli("matrices", "--example", "car", "-o", path)[0] == 0
+        assert check(path)
+    path = tmp_path / "car.txt"
+    assert cli("matrices", "--example", "car", "-o", str(path))[0] == 0
+    assert path.read_text().startswith("two-axle car\nformal assembly")
+
+
+@pytest.mark.parametrize(("argv", "needle"), [
+    (["--format", "npz"], "--format npz: writes a file; give -o PATH"),
+    (["--format", "csv"], "--format csv: writes a directory; give -o PATH"),
+    (["--symbolic", "-o", "x.npz"], "--format npz: holds numbers, not formulas; drop --symbolic"),
+    (["--symbolic", "--format", "mat", "-o", "x"], "--format mat: holds numbers"),
+    (["--format", "json", "-o", "x.npz"], "-o x.npz: the ending .npz names --format npz, not "
+     "--format json"),
+    (["--format", "csv", "-o", "x.csv"], "--format csv writes one file per matrix into a "
+     "directory"),
+    (["-o", "/nonexistent-dir/x.json"], "-o /nonexistent-dir/x.json: cannot write"),
+    (["-o", "/nonexistent-dir/x.npz"], "cannot write the npz file"),
+])
+def test_output_usage_errors_exit_2_with_one_line(cli, argv, needle):
+    status, out, err = cli("matrices", "--example", "half-car", *argv)
+    assert status == 2 and out == ""
+    assert needle in err and len(err.strip().splitlines()) == 1
