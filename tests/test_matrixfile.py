@@ -183,8 +183,9 @@ def test_bad_files_name_the_key(tmp_path, content, message):
 BAD_TEXT = [
     ("bad.json", '{"C": [[NaN]]}', r"^C\[1\]\[1\]: expected a finite number .*got NaN$"),
     ("bad.json", '{"C": [[-Infinity]]}', r"got -Infinity$"),
-    ("bad.json", '{"C": [[1e401]]}', r"^C\[1\]\[1\]: formula '1e401', column 1: number "
-     r"'1e401' has an exponent larger than 400"),
+    ("bad.json", '{"C": [[1e401]]}', r"^C\[1\]\[1\]: formula '1E\+401', column 1: number "
+     r"'1E\+401' has an exponent larger than 400"),
+    ("bad.toml", "C = [[-inf]]", r"^C\[1\]\[1\]: expected a finite number, got -inf$"),
     ("bad.json", '{"C": [[1]], "C": [[2]]}', r"bad.json: C: duplicate key$"),
     ("bad.json", '{"C": [[1]]', r"bad.json: not valid JSON"),
     ("bad.json", "[" * 100000 + "]" * 100000, r"bad.json: brackets nested deeper than 16 levels "

@@ -80,6 +80,7 @@ import re
 import tomllib
 from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from decimal import Decimal
 from pathlib import Path
 from typing import Any
 
@@ -270,13 +271,9 @@ class MatrixFile:
 # -- reading: the raw keys --------------------------------------------------------------
 
 
-class _Literal(str):
-    """The text of a number as written in the file (kept exact)."""
-
-
 def _is_text(value: Any) -> bool:
-    """A string from the file, not the text of a number."""
-    return isinstance(value, str) and not isinstance(value, _Literal)
+    """A string from the file (numbers arrive as Decimal, int or float)."""
+    return isinstance(value, str)
 
 
 class _NonFinite:
@@ -314,12 +311,14 @@ def _check_nesting(text: str, source: str) -> None:
 
 
 def _parse_json(text: str):
-    return json.loads(text, parse_float=_Literal, parse_int=_Literal,
+    # numbers as Decimal: exact, with no digit limit, and at C speed (a str subclass
+    # would be 20 times slower on a 10 MB file)
+    return json.loads(text, parse_float=Decimal, parse_int=Decimal,
                       parse_constant=_NonFinite, object_pairs_hook=_json_pairs)
 
 
 def _parse_toml(text: str):
-    return tomllib.loads(text, parse_float=lambda s: _Literal(s.replace("_", "")))
+    return tomllib.loads(text, parse_float=Decimal)
 
 
 def _text(data: bytes, source: str) -> str:
@@ -528,7 +527,7 @@ def _kind(value: Any) -> str:
         return str(value).lower()
     if isinstance(value, _NonFinite):
         return value.text
-    if isinstance(value, (_Literal, int, float)):
+    if isinstance(value, (Decimal, int, float)):
         return f"number {value}"
     if isinstance(value, str):
         return f"string {value[:40]!r}"
@@ -576,29 +575,33 @@ class _Reader:
         if isinstance(value, bool) or isinstance(value, _NonFinite):
             self.fail(where, f"expected a finite number or a formula string, got {_kind(value)}")
             return sympy.nan
-        if isinstance(value, float):  # from a mapping built in Python, or a binary file
+        number = None  # the text of a number, read exactly
+        if isinstance(value, Decimal):  # JSON, TOML
+            if not value.is_finite():
+                shown = "nan" if value.is_nan() else "-inf" if value.is_signed() else "inf"
+                self.fail(where, f"expected a finite number, got {shown}")
+                return sympy.nan
+            number = str(value)
+        elif isinstance(value, float):  # from a mapping built in Python, or a binary file
             if value != value or abs(value) == float("inf"):
                 self.fail(where, f"expected a finite number, got {value}")
                 return sympy.nan
-            value = _Literal(repr(value))
-        if isinstance(value, int):
+            number = repr(value)
+        elif isinstance(value, int):
             if value.bit_length() > 4096:
                 self.fail(where, "number too large: more than 4096 bits")
                 return sympy.nan
             return sympy.Integer(value)
-        if _is_text(value):
+        elif _is_text(value):
             if not value.strip():
                 self.fail(where, f"empty: write 0, or '{MISSING}' for an entry not given")
                 return sympy.nan
             if _NUMBER.fullmatch(value.strip()):  # a number as text (CSV): read it directly
-                value = _Literal(value.strip())
+                number = value.strip()
         try:
-            if isinstance(value, _Literal):
-                if not _NUMBER.fullmatch(value):
-                    self.fail(where, f"expected a finite number, got {value}")
-                    return sympy.nan
-                number = exact_number(value)
-                return sympy.Rational(number.numerator, number.denominator)
+            if number is not None:
+                exact = exact_number(number)
+                return sympy.Rational(exact.numerator, exact.denominator)
             if hasattr(value, "tree"):  # a LaTeX cell, read in its own notation
                 tree, text = value.tree(self.allowed)
                 if tree is None:
@@ -716,7 +719,8 @@ class _Reader:
         out = []
         for k in ("n", "p", "m"):
             v = raw[k]
-            if isinstance(v, _Literal) and v.isdigit() and len(v) < 6:
+            if isinstance(v, Decimal) and v.is_finite() and v == v.to_integral_value() \
+                    and abs(v) <= MAX_DIMENSION:
                 v = int(v)
             if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= MAX_DIMENSION:
                 self.fail(f"sizes.{k}", f"expected a whole number >= 0, got {_kind(raw[k])}")
