@@ -250,3 +250,8 @@ def test_output_usage_errors_exit_2_with_one_line(cli, argv, needle):
     status, out, err = cli("matrices", "--example", "half-car", *argv)
     assert status == 2 and out == ""
     assert needle in err and len(err.strip().splitlines()) == 1
+
+
+def test_an_empty_against_path_is_an_error_not_the_plain_check(cli):
+    status, out, err = cli("check", "--example", "car", "--against", "")
+    assert (status, out) == (2, "") and "matrices file: an empty path" in err

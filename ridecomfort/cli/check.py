@@ -77,12 +77,12 @@ def run(args: argparse.Namespace) -> int:
     if not rtol > 0:
         raise InputError(f"--rtol: must be > 0, got {args.rtol}")
     if args.family is not None:
-        if args.file or args.example or args.against:
+        if args.file or args.example or args.against is not None:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "
                              "--against with it")
         return _family(args, rtol)
     vehicle = load_vehicle(args)
-    if args.against:
+    if args.against is not None:
         from ..derive.crosscheck import check_against
 
         report = check_against(vehicle, _read_against(args.against, vehicle), rtol=rtol)

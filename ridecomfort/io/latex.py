@@ -71,6 +71,7 @@ products.
 
 from __future__ import annotations
 
+import bisect
 import re
 from collections.abc import Collection, Mapping
 from dataclasses import dataclass
@@ -79,6 +80,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..exceptions import FormulaError, InputError
 from .formula import InfixParser, Node, build, exact_number, formula_error
+from .matrixfile import MAX_ENTRIES
 
 if TYPE_CHECKING:
     import sympy
@@ -565,30 +567,29 @@ _COMMENT_INFO = (
 )
 
 
+_ESCAPE_OR_COMMENT = re.compile(r"\\.|%[^\n]*", re.S)
+
+
 def _strip_comments(text: str) -> tuple[str, list[tuple[int, str]]]:
     """The text with comments blanked (same length and lines), and the comments with positions."""
-    out = list(text)
-    comments = []
-    i, n = 0, len(text)
-    while i < n:
-        ch = text[i]
-        if ch == "\\":
-            i += 2
-            continue
-        if ch == "%":
-            end = text.find("\n", i)
-            end = n if end < 0 else end
-            comments.append((i, text[i + 1:end]))
-            for k in range(i, end):
-                out[k] = " "
-            i = end
-            continue
-        i += 1
-    return "".join(out), comments
+    parts, comments, last = [], [], 0
+    for m in _ESCAPE_OR_COMMENT.finditer(text):
+        if m.group().startswith("%"):
+            comments.append((m.start(), m.group()[1:]))
+            parts += [text[last:m.start()], " " * (m.end() - m.start())]
+            last = m.end()
+    parts.append(text[last:])
+    return "".join(parts), comments
 
 
-def _line(text: str, pos: int) -> int:
-    return text.count("\n", 0, pos) + 1
+class _Lines:
+    """Line numbers of positions in a text, by bisection (a file may have many cells)."""
+
+    def __init__(self, text: str):
+        self.starts = [0] + [m.end() for m in re.finditer("\n", text)]
+
+    def __call__(self, pos: int) -> int:
+        return bisect.bisect_right(self.starts, pos)
 
 
 def _label_of(before: str) -> tuple[str | None, str | None]:
@@ -603,19 +604,20 @@ def _label_of(before: str) -> tuple[str | None, str | None]:
     return _LABELS.get(label), m.group(0).rstrip("= \t\n")
 
 
-def _environment_body(clean: str, start: int, env: str, source: str, text: str) -> tuple[int, int]:
+def _environment_body(clean: str, start: int, env: str, source: str,
+                      line_of: _Lines) -> tuple[int, int]:
     """(start, end) of the body of the environment begun before `start`; refuses nesting."""
     m_iter = _END_OR_BEGIN.finditer(clean, start)
     for m in m_iter:
         kind, name = m.group(1), m.group(2)
         if kind == "begin":
-            raise InputError(f"{source}: line {_line(text, m.start())}: \\begin{{{name}}} inside "
+            raise InputError(f"{source}: line {line_of(m.start())}: \\begin{{{name}}} inside "
                              f"a {env}: an entry is a formula, not an environment")
         if name != env:
-            raise InputError(f"{source}: line {_line(text, m.start())}: \\end{{{name}}} closes "
+            raise InputError(f"{source}: line {line_of(m.start())}: \\end{{{name}}} closes "
                              f"a \\begin{{{env}}}")
         return start, m.start()
-    raise InputError(f"{source}: line {_line(text, start)}: \\begin{{{env}}} is not closed")
+    raise InputError(f"{source}: line {line_of(start)}: \\begin{{{env}}} is not closed")
 
 
 def _skip_argument(clean: str, i: int, open_ch: str, close_ch: str) -> int:
@@ -630,36 +632,30 @@ def _skip_argument(clean: str, i: int, open_ch: str, close_ch: str) -> int:
     return i
 
 
-def _split(body: str, offset: int, text: str) -> list[list[LatexCell]]:
+_SPLITTERS = re.compile(r"\\\\|\\.|[{}&]", re.S)
+
+
+def _split(body: str, offset: int, line_of: _Lines) -> list[list[LatexCell]]:
     """Rows of cells of an environment's body, split at '\\\\' and '&' outside braces."""
     rows: list[list[LatexCell]] = []
     row: list[LatexCell] = []
-    depth, start, i, n = 0, 0, 0, len(body)
-
-    def cell(end: int) -> None:
-        row.append(LatexCell(body[start:end], _line(text, offset + start)))
-
-    while i < n:
-        ch = body[i]
-        if ch == "\\":
-            if body.startswith("\\\\", i) and depth == 0:
-                cell(i)
+    depth, start, resume = 0, 0, 0
+    for m in _SPLITTERS.finditer(body):
+        if m.start() < resume:  # inside the [2pt] after a \\
+            continue
+        tok = m.group()
+        if tok == "{":
+            depth += 1
+        elif tok == "}":
+            depth -= 1
+        elif depth == 0 and tok in ("&", "\\\\"):
+            row.append(LatexCell(body[start:m.start()], line_of(offset + start)))
+            start = m.end()
+            if tok == "\\\\":
                 rows.append(row)
                 row = []
-                i = _skip_argument(body, i + 2, "[", "]")
-                start = i
-                continue
-            i += 2
-            continue
-        if ch == "{":
-            depth += 1
-        elif ch == "}":
-            depth -= 1
-        elif ch == "&" and depth == 0:
-            cell(i)
-            start = i + 1
-        i += 1
-    cell(n)
+                start = resume = _skip_argument(body, m.end(), "[", "]")
+    row.append(LatexCell(body[start:], line_of(offset + start)))
     rows.append(row)
     if rows and len(rows[-1]) == 1 and not rows[-1][0].text.strip():
         rows.pop()  # after a final \\
@@ -680,8 +676,9 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
         No matrix environment, an unnamed matrix where a name is needed, an
         unknown name or a block, a name given twice, an environment not closed.
     """
-    clean, comments = _strip_comments(text.replace("\r\n", "\n"))
     text = text.replace("\r\n", "\n")
+    clean, comments = _strip_comments(text)
+    line_of = _Lines(text)
     out: dict[str, Any] = {}
     names_at: list[tuple[int, str, int]] = []
     for pos, body in comments:
@@ -689,7 +686,7 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
             m = pattern.match(body)
             if not m:
                 continue
-            line = _line(text, pos)
+            line = line_of(pos)
             if key == "name":
                 names_at.append((pos, m.group(1), line))
             elif key in out:
@@ -702,7 +699,7 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
     for m in _BEGIN.finditer(clean):
         env = m.group(1)
         if env in _REFUSED_ENVIRONMENTS:
-            raise InputError(f"{source}: line {_line(text, m.start())}: a {env} is "
+            raise InputError(f"{source}: line {line_of(m.start())}: a {env} is "
                              f"{_REFUSED_ENVIRONMENTS[env]}, not a matrix: use bmatrix or "
                              "pmatrix")
         if env not in MATRIX_ENVIRONMENTS:
@@ -712,7 +709,7 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
             body_start = _skip_argument(clean, body_start, "{", "}")
         elif env.endswith("*"):
             body_start = _skip_argument(clean, body_start, "[", "]")
-        start, end = _environment_body(clean, body_start, env, source, text)
+        start, end = _environment_body(clean, body_start, env, source, line_of)
         found.append((m.start(), env, start, end))
     if not found:
         raise InputError(f"{source}: no matrix: expected a bmatrix, pmatrix, matrix or array "
@@ -720,7 +717,7 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
     named: list[tuple[str | None, int, int, int]] = []
     previous_end = 0
     for begin, _env, start, end in found:
-        line = _line(text, begin)
+        line = line_of(begin)
         name, label = _label_of(clean[previous_end:begin])
         if label is not None and name is None:
             hint = " (here C is the stiffness matrix and B the damping matrix)" \
@@ -761,5 +758,8 @@ def latex_matrices(text: str, *, source: str = "<latex>", stem: str = "") -> dic
         if name in out:
             raise InputError(f"{source}: line {line}: {name} is given twice")
         body = _RULES.sub(lambda m: " " * len(m.group()), clean[start:end])
-        out[name] = _split(body, start, text)
+        if body.count("&") > MAX_ENTRIES:  # before a cell is made
+            raise InputError(f"{source}: line {line}: {name} has more than {MAX_ENTRIES} "
+                             f"cells, at most {MAX_ENTRIES} entries read")
+        out[name] = _split(body, start, line_of)
     return out

@@ -503,6 +503,8 @@ def read_matrices(
     >>> mf.given, mf.dof
     (('C',), ('body.z', 'body.roll', 'body.pitch'))
     """
+    if not str(path).strip():
+        raise InputError("matrices file: an empty path")
     p = Path(path)
     if p.is_dir():
         from .exports import csv_directory_matrices
@@ -782,7 +784,6 @@ def matrices_from_dict(
     total = sum(r * c for r, c in shapes.values())
     if total > MAX_ENTRIES:
         rd.fail("matrices file", f"has {total} entries, at most {MAX_ENTRIES} read", shape=True)
-        rd.raise_problems()
 
     n_dof = None
     first = None
@@ -804,9 +805,9 @@ def matrices_from_dict(
             rd.fail("inputs", "names the columns of Kh and Bh, but neither is given")
         names["inputs"] = rd.names("inputs", data["inputs"], n_in,
                                    f"{road[0] if road else 'Kh'} has columns:")
-    if dof is not None and n_dof is not None and not rd.count:
+    if dof is not None and n_dof is not None and names.get("dof", ()) is not None:
         rd.against(first, names.get("dof"), n_dof, dof, "DOF")
-    if inputs is not None and n_in is not None and not rd.count:
+    if inputs is not None and n_in is not None and names.get("inputs", ()) is not None:
         rd.against(road[0], names.get("inputs"), n_in, inputs, "inputs")
 
     info: dict[str, Any] = {}
