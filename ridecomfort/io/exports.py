@@ -138,7 +138,7 @@ def write_npz(system: LinearSystem, path: str | Path) -> tuple[Path, ...]:
     >>> path = pathlib.Path(tempfile.mkdtemp()) / "car.npz"
     >>> _ = write_npz(assemble(load_example("car")), path)
     >>> with np.load(path) as f:
-    ...     f["C"].shape, list(f["dof"][:2])
+    ...     f["C"].shape, f["dof"][:2].tolist()
     ((8, 8), ['a1.z', 'body.z'])
     """
     arrays = _numeric(system, "npz")
