@@ -237,7 +237,7 @@ def test_matlab_k_for_stiffness_gets_a_hint(tmp_path):
 
 @pytest.mark.parametrize(("variables", "message"), [
     ({"C": {"a": 1.0}}, r"C: expected a numeric matrix, got class struct"),
-    ({"C": np.eye(2), "dof": np.array([1.0, 2.0])}, r"dof: expected a cell array of char "
+    ({"C": np.eye(2), "dof": np.array([1.0, 2.0])}, r"dof: expected a 1 x n cell array of char "
      r"vectors, got class double"),
     ({"C": np.eye(2) * (1 + 1j)}, r"C: complex numbers"),
     ({"C": np.zeros((1, 1001))}, r"C: shape \(1, 1001\); each side must be 1 to 1000"),
@@ -346,3 +346,94 @@ def test_bad_csv_directories(tmp_path):
     _csv(tmp_path, "C.csv", "C,b\nb,5\n")
     with pytest.raises(InputError, match=r"C.csv: rows b; the first file has a"):
         read_matrices(tmp_path)
+
+
+# -- the MATLAB reader itself: hand-made files, both byte orders, and broken ones ---------------
+
+
+def _element(order, mtype, payload):
+    import struct
+
+    pad = b"\0" * (-len(payload) % 8)
+    return struct.pack(order + "II", mtype, len(payload)) + payload + pad
+
+
+def _mat_file(order, name, values, cls=6, mtype=9, code="d"):
+    """A MATLAB 5 file with one 2-D numeric variable, written by hand from the format."""
+    import struct
+
+    rows, cols = values.shape
+    body = (_element(order, 6, struct.pack(order + "II", cls, 0))
+            + _element(order, 5, struct.pack(order + "ii", rows, cols))
+            + _element(order, 1, name.encode())
+            + _element(order, mtype, struct.pack(order + f"{rows * cols}{code}",
+                                                 *values.ravel(order="F"))))
+    header = b"MATLAB 5.0 MAT-file, written by hand".ljust(116) + b"\0" * 8
+    header += struct.pack(order + "H", 0x0100) + (b"IM" if order == "<" else b"MI")
+    return header + _element(order, 14, body)
+
+
+@pytest.mark.parametrize("order", ["<", ">"])
+def test_the_mat_reader_reads_both_byte_orders(tmp_path, order):
+    values = np.array([[2.0, -1.0, 0.0], [-1.0, 2.5, 0.0]])
+    (tmp_path / "Kh.mat").write_bytes(_mat_file(order, "Kh", values))
+    mf = read_matrices(tmp_path / "Kh.mat")
+    np.testing.assert_array_equal(mf.as_array("Kh"), values)
+
+
+def test_the_mat_reader_takes_doubles_stored_as_small_integers(tmp_path):
+    values = np.array([[3, 0], [0, 250]])
+    (tmp_path / "M.mat").write_bytes(_mat_file("<", "M", values, mtype=2, code="B"))
+    assert read_matrices(tmp_path / "M.mat").M == sympy.ImmutableMatrix([[3, 0], [0, 250]])
+
+
+def test_what_savemat_writes_reads_back(tmp_path):
+    from scipy.sparse import csc_matrix
+
+    path = tmp_path / "all.mat"
+    scipy.io.savemat(path, {"M": np.diag([1.5, 2.0]).astype(np.float32),
+                            "B": csc_matrix(np.array([[0.0, 1], [1, 0]])),
+                            "C": np.array([[4, -1], [-1, 4]], dtype=np.int16),
+                            "dof": np.array(["body.z", "w1.z"], dtype=object),
+                            "symbolic": False, "source": "Octave"}, do_compression=True)
+    mf = read_matrices(path)
+    assert mf.M == sympy.ImmutableMatrix([[sympy.Rational(3, 2), 0], [0, 2]])
+    assert mf.B == sympy.ImmutableMatrix([[0, 1], [1, 0]])
+    assert mf.C == sympy.ImmutableMatrix([[4, -1], [-1, 4]])
+    assert mf.dof == ("body.z", "w1.z") and mf.symbolic is False and mf.source == "Octave"
+
+
+def test_format_4_is_refused_with_the_way_out(tmp_path):
+    path = tmp_path / "v4.mat"
+    scipy.io.savemat(path, {"C": np.eye(2)}, format="4")
+    with pytest.raises(InputError, match=r"not a MATLAB 5 or 7 file \(MATLAB's format 4 is not "
+                       r"read: save it with save\(..., '-v7'\)\)"):
+        read_matrices(path)
+
+
+@pytest.mark.parametrize("name", ["base.mat", "compressed.mat", "base.npz"])
+def test_broken_binary_files_are_refused_never_a_crash(tmp_path, name, car):
+    """Bytes flipped or cut off: an InputError every time (scipy's loadmat crashed on some)."""
+    import random
+
+    path = tmp_path / name
+    if name == "compressed.mat":
+        scipy.io.savemat(path, {"C": car.C, "dof": np.array(car.dof, dtype=object)},
+                         do_compression=True)
+    else:
+        write_export(car, name.rsplit(".", 1)[1], path)
+    base = path.read_bytes()
+    rng = random.Random(7)
+    broken = tmp_path / f"broken.{name.rsplit('.', 1)[1]}"
+    for _ in range(150):
+        data = bytearray(base)
+        if rng.random() < 0.3:
+            data = data[:rng.randrange(len(data))]
+        else:
+            for _ in range(rng.randint(1, 8)):
+                data[rng.randrange(len(data))] = rng.randrange(256)
+        broken.write_bytes(bytes(data))
+        try:
+            read_matrices(broken)
+        except InputError:
+            pass

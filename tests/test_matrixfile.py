@@ -535,3 +535,41 @@ def test_brackets_inside_strings_and_comments_do_not_count(tmp_path):
     assert read_matrices(_write(tmp_path, "ok.toml", toml)).C[0, 0] == 1
     js = '{"source": "' + "[" * 40 + '\\" {{{{{{{{{{{{{{{{{{{", "C": [[1]]}'
     assert read_matrices(_write(tmp_path, "ok.json", js)).source.startswith("[[[")
+
+
+# -- fuzz: whatever arrives, a MatrixFile or one InputError ---------------------------------
+
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_LEAVES = st.one_of(st.none(), st.booleans(), st.integers(-10**5, 10**5),
+                    st.floats(allow_nan=True, allow_infinity=True),
+                    st.sampled_from(["...", "c1", "2*(c1 + a1)", "c1 ^ 2", "", "x**c1", "1e999",
+                                     "body.z", "h1"]))
+_VALUES = st.recursive(_LEAVES, lambda inner: st.one_of(
+    st.lists(inner, max_size=4), st.dictionaries(st.sampled_from(
+        ["M", "C", "Kh", "dof", "inputs", "sizes", "n", "p", "m", "x"]), inner, max_size=4)),
+    max_leaves=20)
+
+
+@given(st.dictionaries(st.sampled_from(["M", "B", "C", "Kh", "Bh", "dof", "inputs", "source",
+                                        "method", "symbolic", "sizes", "agree", "K"]),
+                       _VALUES, max_size=5))
+def test_random_tables_give_a_matrix_file_or_one_input_error(data):
+    try:
+        mf = matrices_from_dict(data, dof=["body.z", "body.pitch"], inputs=["h1", "h2"])
+    except InputError as exc:
+        assert str(exc) and len(str(exc).splitlines()) <= 21
+        return
+    assert mf.given and sum(mf.entries_given.values()) > 0
+
+
+@given(st.binary(max_size=300), st.sampled_from([".json", ".toml", ".tex", ".csv", ".npz",
+                                                  ".mat", ".dat", ""]))
+def test_random_bytes_in_any_format_give_an_input_error(tmp_path_factory, data, ending):
+    path = tmp_path_factory.mktemp("fuzz") / f"C{ending}"
+    path.write_bytes(data)
+    try:
+        read_matrices(path)
+    except InputError:
+        pass

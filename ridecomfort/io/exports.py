@@ -39,9 +39,11 @@ Reading accepts, besides the files above:
   (:mod:`ridecomfort.io.matrixfile`); a MATLAB file's names may be a cell array
   of char vectors or a char matrix (rows padded with blanks).  Object arrays
   and pickles are refused (``allow_pickle=False``); every array's header (shape,
-  type) is read and checked before its data; a compressed MATLAB variable is
-  inflated at most :data:`MAX_INFLATED_BYTES`; MATLAB v7.3 (HDF5) is refused
-  with the option to save it readably (``save -v7``);
+  type) is read and checked before its data; a MATLAB file is read by the
+  bounded reader :mod:`ridecomfort.io.matlab` (scipy's ``loadmat`` can crash on a
+  broken file), its compressed variables inflated at most
+  :data:`MAX_INFLATED_BYTES`; MATLAB format 4 and v7.3 (HDF5) are refused with
+  the option to save them readably (``save -v7``);
 - a single CSV file of one matrix, laid out as above, or plain numbers
   without names (rows and columns then in the vehicle's order), e.g. from
   MATLAB's ``writematrix``.  The matrix is named by the top-left cell, or by
@@ -58,7 +60,6 @@ from __future__ import annotations
 import csv
 import io
 import re
-import struct
 import zipfile
 import zlib
 from collections.abc import Callable
@@ -324,7 +325,7 @@ def npz_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
     """
     try:
         archive = zipfile.ZipFile(io.BytesIO(data))
-    except (zipfile.BadZipFile, ValueError) as exc:
+    except (zipfile.BadZipFile, ValueError, NotImplementedError, RuntimeError, OSError) as exc:
         raise InputError(f"{source}: not a .npz (zip) archive ({exc})") from None
     out: dict[str, Any] = {}
     with archive:
@@ -348,7 +349,8 @@ def npz_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
                 _check_npz_array(source, key, shape, dtype)
                 with archive.open(info) as fp:  # then the data, as large as the header says
                     array = np.lib.format.read_array(fp, allow_pickle=False)
-            except (zipfile.BadZipFile, zlib.error, OSError, EOFError, ValueError) as exc:
+            except (zipfile.BadZipFile, zlib.error, OSError, EOFError, ValueError,
+                    NotImplementedError, RuntimeError) as exc:
                 raise InputError(f"{source}: {key}: cannot be read ({exc})") from None
             out[key] = _npz_value(array, key, source)
     return out
@@ -373,120 +375,66 @@ _MAT_NUMERIC = {"double", "single", "int8", "uint8", "int16", "uint16", "int32",
                 "int64", "uint64", "sparse"}
 
 
-def _check_inflated(data: bytes, source: str) -> None:
-    """Refuse a MATLAB 5 file whose compressed variables inflate beyond the bound."""
-    if len(data) < 128 or data[126:128] not in (b"IM", b"MI"):
-        return  # a format 4 file: nothing is compressed
-    order = "<" if data[126:128] == b"IM" else ">"
-    pos, budget = 128, MAX_INFLATED_BYTES
-    while pos + 8 <= len(data):
-        dtype, nbytes = struct.unpack_from(order + "II", data, pos)
-        if dtype >> 16:  # a small data element: 4 bytes of data in the tag itself
-            pos += 8
-            continue
-        if dtype == 15:  # miCOMPRESSED
-            inflate = zlib.decompressobj()
-            try:
-                got = inflate.decompress(data[pos + 8:pos + 8 + nbytes], budget + 1)
-            except zlib.error as exc:
-                raise InputError(f"{source}: a compressed variable cannot be inflated "
-                                 f"({exc})") from None
-            budget -= len(got)
-            if budget < 0 or inflate.unconsumed_tail:
-                raise InputError(f"{source}: compressed variables inflate to more than "
-                                 f"{MAX_INFLATED_BYTES} bytes, at most that read")
-        pos += 8 + nbytes
-
-
-def _mat_names(value: Any, cls: str, source: str, key: str) -> list[str]:
-    """A cell array of char vectors, or a char matrix, as a list of names."""
-    if cls == "char":
-        return [str(v).rstrip() for v in np.atleast_1d(value).tolist()]
-    if value.ndim != 2 or min(value.shape) > 1:
-        raise InputError(f"{source}: {key}: expected a 1 x n cell array, got shape "
-                         f"{value.shape}")
+def _mat_names(var, source: str) -> list[str]:
+    """A cell array of char vectors, or a char matrix (rows padded with blanks), as names."""
+    key = var.name
+    if var.cls == "char":
+        return [row.rstrip() for row in var.value]
+    if var.cls != "cell" or len(var.shape) != 2 or min(var.shape) > 1:
+        hint = " (a MATLAB string array: save the names as a cell array of char vectors, " \
+            "{'body.z', ...})" if var.cls in ("opaque", "object") else ""
+        raise InputError(f"{source}: {key}: expected a 1 x n cell array of char vectors, got "
+                         f"class {var.cls} of size {'x'.join(map(str, var.shape))}{hint}")
     names = []
-    for i, item in enumerate(value.ravel(), start=1):
-        if not (isinstance(item, np.ndarray) and item.dtype.kind == "U" and item.size <= 1):
-            raise InputError(f"{source}: {key}{{{i}}}: expected a char vector, got "
-                             f"{type(item).__name__}")
-        names.append(str(item.item()) if item.size else "")
+    for i, item in enumerate(var.value, start=1):
+        if item.cls != "char" or len(item.value) > 1:
+            raise InputError(f"{source}: {key}{{{i}}}: expected a char vector, got class "
+                             f"{item.cls}")
+        names.append(item.value[0] if item.value else "")
     return names
 
 
 def mat_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
-    """The keys of a matrices file from the bytes of a MATLAB ``.mat`` file (v4 to v7).
+    """The keys of a matrices file from the bytes of a MATLAB ``.mat`` file (v6 or v7).
 
-    The variables' headers (names, shapes, classes) are read first with
-    :func:`scipy.io.whosmat` and checked; compressed variables are inflated at
-    most :data:`MAX_INFLATED_BYTES`; only the known variables are then loaded.
-    Structs, objects, function handles and MATLAB string arrays are refused.
+    Read by :func:`ridecomfort.io.matlab.read_mat5` (bounded, and never
+    :func:`scipy.io.loadmat`, which can crash on a broken file); compressed
+    variables inflate at most :data:`MAX_INFLATED_BYTES`.  Structs, objects,
+    function handles, MATLAB string arrays and complex values are refused.
     """
-    from scipy import io as sio
+    from .matlab import read_mat5
 
-    try:
-        variables = sio.whosmat(io.BytesIO(data))
-    except NotImplementedError:
-        raise InputError(f"{source}: a MATLAB v7.3 (HDF5) file is not read; save it with "
-                         "save(..., '-v7')") from None
-    except Exception as exc:  # noqa: BLE001 - scipy raises many kinds on a corrupt file
-        raise InputError(f"{source}: not a readable MATLAB file ({exc.__class__.__name__}: "
-                         f"{exc})") from None
-    if len(variables) > MAX_ARRAYS:
-        raise InputError(f"{source}: holds {len(variables)} variables, at most {MAX_ARRAYS} "
-                         "read")
-    _check_inflated(data, source)
     out: dict[str, Any] = {}
-    load = []
-    for key, shape, cls in variables:
+    for var in read_mat5(data, source=source, max_inflated=MAX_INFLATED_BYTES):
+        key = var.name
+        if key in out:
+            raise InputError(f"{source}: {key}: given twice")
         if key in MATRIX_KEYS:
-            if cls not in _MAT_NUMERIC:
-                raise InputError(f"{source}: {key}: expected a numeric matrix, got class {cls}")
-            _check_numeric(source, key, tuple(shape), "f")
+            if var.cls not in _MAT_NUMERIC:
+                raise InputError(f"{source}: {key}: expected a numeric matrix, got class "
+                                 f"{var.cls}")
+            _check_numeric(source, key, tuple(var.shape), "f")
+            out[key] = _rows(var.value)
         elif key in _NAME_KEYS:
-            if cls not in ("cell", "char") or max(shape, default=0) > MAX_DIMENSION:
-                hint = " (a MATLAB string array: save the names as a cell array of char " \
-                    "vectors, {'body.z', ...})" if cls in ("opaque", "object") else ""
-                raise InputError(f"{source}: {key}: expected a cell array of char vectors, "
-                                 f"got class {cls} of shape {tuple(shape)}{hint}")
-        elif key in (*_TEXT_KEYS, "sizes", "symbolic"):
-            want = {"sizes": _MAT_NUMERIC, "symbolic": {"logical"}}.get(key, {"char"})
-            if cls not in want or np.prod(shape) > MAX_NAME_CHARS:
-                raise InputError(f"{source}: {key}: expected {' or '.join(sorted(want))}, got "
-                                 f"class {cls} of shape {tuple(shape)}")
+            out[key] = _mat_names(var, source)
+        elif key in _TEXT_KEYS:
+            if var.cls != "char":
+                raise InputError(f"{source}: {key}: expected a char vector, got class {var.cls}")
+            out[key] = " ".join(var.value)
+        elif key == "sizes":
+            flat = var.value.ravel().tolist() if var.cls in _MAT_NUMERIC else []
+            if len(flat) != 3 or any(v != int(v) for v in flat):
+                raise InputError(f"{source}: sizes: expected [n p m], got class {var.cls} of "
+                                 f"size {'x'.join(map(str, var.shape))}")
+            out[key] = dict(zip("npm", (int(v) for v in flat), strict=True))
+        elif key == "symbolic":
+            if var.cls != "logical" or var.value.size != 1:
+                raise InputError(f"{source}: symbolic: expected true or false, got class "
+                                 f"{var.cls}")
+            out[key] = bool(var.value.ravel()[0])
         else:
             out[key] = None  # refused by name with the keys that are read
-            continue
-        load.append(key)
-    try:
-        values = sio.loadmat(io.BytesIO(data), variable_names=load, chars_as_strings=True,
-                             squeeze_me=False) if load else {}
-    except Exception as exc:  # noqa: BLE001 - as above
-        raise InputError(f"{source}: not a readable MATLAB file ({exc.__class__.__name__}: "
-                         f"{exc})") from None
-    classes = {key: cls for key, _, cls in variables}
-    for key in load:
-        out[key] = _mat_value(values[key], key, classes[key], source)
     return out
-
-
-def _mat_value(value: Any, key: str, cls: str, source: str) -> Any:
-    if key in MATRIX_KEYS:
-        if hasattr(value, "toarray"):  # sparse
-            value = value.toarray()
-        if np.iscomplexobj(value):
-            raise InputError(f"{source}: {key}: complex numbers; the matrices are real")
-        return _rows(np.asarray(value))
-    if key in _NAME_KEYS:
-        return _mat_names(value, cls, source, key)
-    if key in _TEXT_KEYS:
-        return " ".join(str(v) for v in np.atleast_1d(value).tolist())
-    if key == "sizes":
-        flat = np.asarray(value, dtype=float).ravel().tolist()
-        if len(flat) != 3 or any(v != int(v) for v in flat):
-            raise InputError(f"{source}: sizes: expected [n p m], got {flat}")
-        return dict(zip("npm", (int(v) for v in flat), strict=True))
-    return bool(np.asarray(value).ravel()[0])
 
 
 # -- CSV ---------------------------------------------------------------------------------

@@ -11,7 +11,7 @@ TOML       ``.toml``                           this module (the keys below)
 LaTeX      ``.tex``, ``.latex``                :mod:`ridecomfort.io.latex`
 CSV        ``.csv``, or a directory of them    :mod:`ridecomfort.io.exports`
 NumPy      ``.npz``                            :mod:`ridecomfort.io.exports`
-MATLAB     ``.mat`` (v4 to v7, not v7.3)       :mod:`ridecomfort.io.exports`
+MATLAB     ``.mat`` (v6, v7; not v4, v7.3)      :mod:`ridecomfort.io.exports`
 =========  ==================================  =======================================
 
 Any other name is recognised by its content: a zip archive is ``.npz``, a
