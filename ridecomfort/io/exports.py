@@ -241,6 +241,12 @@ def write_export(system: LinearSystem, fmt: str, path: str | Path) -> tuple[Path
 # -- reading: checks shared by the binary formats -----------------------------------------
 
 
+def _reason(exc: BaseException, limit: int = 160) -> str:
+    """An exception's message for an error line, cut to `limit` characters."""
+    text = " ".join(str(exc).split()) or exc.__class__.__name__
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
 def _check_numeric(source: str, key: str, shape: tuple[int, ...], kind: str) -> None:
     if kind == "O":
         raise InputError(f"{source}: {key}: an object array; refused (reading it would need "
@@ -278,7 +284,7 @@ def _npz_header(fp, source: str, key: str) -> tuple[tuple[int, ...], np.dtype]:
         else:
             raise ValueError(f"array format version {version} is not read")
     except ValueError as exc:
-        raise InputError(f"{source}: {key}: not a readable .npy array ({exc})") from None
+        raise InputError(f"{source}: {key}: not a readable .npy array ({_reason(exc)})") from None
     return tuple(shape), dtype
 
 
@@ -326,7 +332,7 @@ def npz_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
     try:
         archive = zipfile.ZipFile(io.BytesIO(data))
     except (zipfile.BadZipFile, ValueError, NotImplementedError, RuntimeError, OSError) as exc:
-        raise InputError(f"{source}: not a .npz (zip) archive ({exc})") from None
+        raise InputError(f"{source}: not a .npz (zip) archive ({_reason(exc)})") from None
     out: dict[str, Any] = {}
     with archive:
         infos = archive.infolist()
@@ -349,9 +355,11 @@ def npz_matrices(data: bytes, *, source: str, stem: str = "") -> dict[str, Any]:
                 _check_npz_array(source, key, shape, dtype)
                 with archive.open(info) as fp:  # then the data, as large as the header says
                     array = np.lib.format.read_array(fp, allow_pickle=False)
+            except InputError:
+                raise
             except (zipfile.BadZipFile, zlib.error, OSError, EOFError, ValueError,
                     NotImplementedError, RuntimeError) as exc:
-                raise InputError(f"{source}: {key}: cannot be read ({exc})") from None
+                raise InputError(f"{source}: {key}: cannot be read ({_reason(exc)})") from None
             out[key] = _npz_value(array, key, source)
     return out
 
@@ -454,7 +462,7 @@ def _cells(text: str, source: str) -> list[list[str]]:
     try:
         rows = list(csv.reader(lines, delimiter=delimiter, strict=True))
     except csv.Error as exc:
-        raise InputError(f"{source}: not valid CSV ({exc})") from None
+        raise InputError(f"{source}: not valid CSV ({_reason(exc)})") from None
     return [[cell.strip() for cell in row] for row in rows]
 
 
