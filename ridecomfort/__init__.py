@@ -10,6 +10,7 @@ and ISO 2631-1 comfort figures (:mod:`ridecomfort.comfort`).
 """
 
 from . import comfort
+from ._version import __version__
 from .derive.assembly import assemble
 from .derive.batch import Topology, batch_assemble, batch_frequencies, topology
 from .derive.crosscheck import CrosscheckReport, Mismatch, check_against, compare, crosscheck
@@ -37,8 +38,6 @@ from .road import Road, iso8608, wheel_inputs
 from .teaching.explain import explain
 from .teaching.induction import walk
 from .teaching.paper import check_paper
-
-__version__ = "0.1.0"
 
 
 def __getattr__(name: str):

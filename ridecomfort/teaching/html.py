@@ -602,9 +602,9 @@ def _page(title: str, body: str, *, generator: str) -> str:
 
 
 def _generator() -> str:
-    import ridecomfort
+    from .._version import __version__
 
-    return f"ridecomfort {getattr(ridecomfort, '__version__', '')}".strip()
+    return f"ridecomfort {__version__}"
 
 
 def _status(status: str) -> str:
@@ -1160,11 +1160,11 @@ def explain_page(explanation: Any, *, crosscheck: Any = None,
     """
     ex = explanation
     if crosscheck is None:
-        import ridecomfort
+        from ..derive.crosscheck import crosscheck as cross_check
 
-        reports = [ridecomfort.crosscheck(ex.vehicle)]
+        reports = [cross_check(ex.vehicle)]
         if ex.n_dof <= symbolic_limit:
-            reports.append(ridecomfort.crosscheck(ex.vehicle, symbolic=True))
+            reports.append(cross_check(ex.vehicle, symbolic=True))
     elif isinstance(crosscheck, Sequence):
         reports = list(crosscheck)
     else:
@@ -1438,10 +1438,10 @@ def save(text: str, path: str | Path) -> None:
     InputError
         The file cannot be written (the CLI's exit status 2).
     """
-    import ridecomfort
+    from ..exceptions import InputError
 
     try:
         Path(path).write_text(text, encoding="utf-8")
     except OSError as exc:
-        raise ridecomfort.InputError(f"-o/--output: cannot write {str(path)!r}: "
+        raise InputError(f"-o/--output: cannot write {str(path)!r}: "
                                      f"{exc.strerror or exc}") from None
