@@ -59,6 +59,13 @@ def xfail(cause: str):
     return pytest.mark.xfail(strict=True, reason=f"issue 12: {cause}")
 
 
+def failing(values, ids, cause: str, *, names=None):
+    """Parameters of which those named in `ids` still fail for `cause` (strict xfail)."""
+    names = list(values) if names is None else names
+    return [pytest.param(v, id=n, marks=xfail(cause) if n in ids else ())
+            for v, n in zip(values, names, strict=True)]
+
+
 #: Longest acceptable error line (the issue found lines of 30-110 MB).
 MAX_LINE = 2000
 #: Address-space limit of the size cases, MiB (a plain run needs about 400).
@@ -386,7 +393,6 @@ def paper_C_mismatches(value00: float) -> int:
 # ======================================================================================
 
 
-@xfail("the tolerance sqrt(d_i d_j) overflows to inf above about 1.3e154")
 @pytest.mark.parametrize("value", [1e200, 1e308])
 def test_a1_huge_entry_is_never_agree(ride, tmp_path, value):
     f = write(tmp_path, "r10.json", numeric_C(value))
@@ -396,21 +402,18 @@ def test_a1_huge_entry_is_never_agree(ride, tmp_path, value):
         assert len(json.loads(o.out)["mismatches"]) == paper_C_mismatches(value)
 
 
-@xfail("the tolerance sqrt(d_i d_j) of the TOML reader's 1e200 overflows too")
 def test_a1_huge_entry_in_toml_is_never_agree(ride, tmp_path):
     f = write(tmp_path, "r10.toml", "C = [[1e200,0,0,0,0],[0,0,0,0,0],[0,0,0,0,0],"
               "[0,0,0,0,0],[0,0,0,0,0]]\n")
     assert_refused_or_differs(ride("check", "--example", "paper-4-wheel", "--against", f))
 
 
-@xfail("the vehicle's own entries above 1.3e154 overflow the tolerance: AGREE proves nothing")
 def test_a1_vehicle_with_overflowing_tolerance_is_not_agree(ride, tmp_path):
     f = write(tmp_path, "v.toml", vehicle_toml(**{"axle[1].spring": "1e300"}))
     o = ride("check", f)
     assert_handled(o, mentions=("axle[1].spring",))
 
 
-@xfail("one large entry sets the scale floor eps*max(scale) for all others: 1 DIFFER of 23")
 def test_a2_one_large_entry_does_not_mask_the_others(ride, tmp_path):
     f = write(tmp_path, "r30.json", numeric_C(1e30))
     o = ride("check", "--example", "paper-4-wheel", "--against", f, "--format", "json")
@@ -419,7 +422,6 @@ def test_a2_one_large_entry_does_not_mask_the_others(ride, tmp_path):
     assert len(json.loads(o.out)["mismatches"]) == paper_C_mismatches(1e30) == 23
 
 
-@xfail("a check that compared no entry reports AGREE")
 @pytest.mark.parametrize("entry", ["...", None], ids=["dots", "null"])
 def test_a3_nothing_compared_is_not_agree(ride, tmp_path, entry):
     f = write(tmp_path, "none.json", json.dumps({"C": [[entry] * 5] * 5}))
@@ -434,7 +436,6 @@ def test_a4_rtol_out_of_range_is_refused(ride, rtol):
                    mentions=("--rtol",))
 
 
-@xfail("crosscheck/check_against validate no rtol (nan, inf, -1 give a report; 'x' a numpy error)")
 @pytest.mark.parametrize("rtol", [math.nan, math.inf, -1.0, "x"])
 def test_a4_api_rtol_is_validated(rtol):
     vehicle = rc.load_example("paper-4-wheel")
@@ -442,7 +443,6 @@ def test_a4_api_rtol_is_validated(rtol):
         rc.crosscheck(vehicle, rtol=rtol)
 
 
-@xfail("derived entries that overflow to inf are reported as DISAGREE 'formal inf, derived inf'")
 @pytest.mark.parametrize("edit", [{"axle[1].spring": "1e308"}, {"axle[1].x": "1e300"}],
                          ids=["spring", "x"])
 def test_a5_overflow_is_bad_input_not_a_disagreement(ride, tmp_path, edit):
@@ -458,13 +458,11 @@ _DEEP_TOML = "x = " + "[" * 1000 + "]" * 1000 + "\n"
 _DEEP_INLINE = "x = " + "{a=" * 600 + "1" + "}" * 600 + "\n"
 
 
-@xfail("tomllib's RecursionError escapes vehicle.loads (only TOMLDecodeError is caught)")
 @pytest.mark.parametrize("text", [_DEEP_TOML, _DEEP_INLINE], ids=["arrays", "tables"])
 def test_b1_deep_nesting_in_a_vehicle_file(ride, tmp_path, text):
     assert_handled(ride("matrices", write(tmp_path, "deep.toml", text)))
 
 
-@xfail("rc.loads lets tomllib's RecursionError through")
 def test_b1_deep_nesting_api():
     with pytest.raises(rc.RideComfortError):
         rc.loads(_DEEP_TOML)
@@ -479,8 +477,9 @@ def test_b1_deep_nesting_in_paper_data(ride, tmp_path):
 _BIG_INT = "1" + "0" * 5000
 
 
-@xfail("ints of more than 4300 digits: Python's int-str limit raises ValueError in the readers")
-@pytest.mark.parametrize("where", ["vehicle", "against-toml", "paper-data"])
+@pytest.mark.parametrize("where", failing(
+    ["vehicle", "against-toml", "paper-data"], {"paper-data"},
+    "ints of more than 4300 digits: Python's int-str limit raises ValueError in the readers"))
 def test_b2_five_thousand_digit_integers(ride, tmp_path, where):
     if where == "vehicle":
         o = ride("matrices", write(tmp_path, "v.toml",
@@ -516,7 +515,6 @@ _OVERFLOWING = [  # (key, TOML value): physically absurd, finite as a float
 ]
 
 
-@xfail("no plausibility range on physical inputs: tracebacks, inf/NaN or nonsense with exit 0")
 @pytest.mark.parametrize("command", [("matrices", "--format", "json"), ("matrices",),
                                      ("modes", "--format", "json"), ("modes",),
                                      ("equations", "--numeric"), ("check",)],
@@ -529,7 +527,6 @@ def test_b3_f1_implausible_vehicle_values_are_refused(ride, tmp_path, command, k
     assert_handled(ride(command[0], f, *command[1:]), mentions=(key,))
 
 
-@xfail("Vehicle.from_dict accepts implausible values; assemble/modes then overflow")
 @pytest.mark.parametrize(("key", "value"), [("lever_ratio", 1e200), ("spring", 1e308),
                                             ("x", 1e300)])
 def test_b3_implausible_values_api(key, value):
@@ -563,7 +560,6 @@ def test_b6_negative_seed(ride):
     assert_handled(ride("check", "--family", 3, "--seed", -1), mentions=("--seed",))
 
 
-@xfail("iso8608 lets numpy's errors through for a negative or non-integer seed")
 @pytest.mark.parametrize("seed", [-1, "x", 2.5])
 def test_b6_iso8608_seed_api(seed):
     with pytest.raises(rc.RideComfortError):
@@ -579,14 +575,14 @@ _DEV_ZERO = [
 ]
 
 
-@xfail("a device reports size 0, so the size cap is bypassed (and vehicle, CSV road and paper "
-       "data have no cap): MemoryError after reading GBs")
-@pytest.mark.parametrize("case", _DEV_ZERO)
+@pytest.mark.parametrize("case", failing(
+    _DEV_ZERO, {"dev-zero-csv-road", "dev-zero-paper-data"},
+    "a device reports size 0, so the size cap is bypassed (CSV road and paper data have no "
+    "cap): MemoryError after reading GBs"))
 def test_b7_dev_zero_is_refused_within_memory(pool, case):
     assert_handled(pool.get(case))
 
 
-@xfail("a pipe reports size 0: read_matrices reads a 11 MB stream past its 10 MB cap")
 def test_b7_pipe_is_held_to_the_size_cap(ride, tmp_path):
     stream = b'{"C": [[1]]}' + b" " * 11_000_000
     with fifo_feeding(tmp_path / "pipe", stream) as f:
@@ -606,7 +602,6 @@ def test_b8_paper_data_not_utf8(ride, tmp_path):
     assert_handled(ride("paper", "--data", write(tmp_path, "p.json", b'{"a": "\xff\xfe"}')))
 
 
-@xfail("lagrange's MassMatrixError is not a RideComfortError: the CLI shows a traceback")
 def test_b9_lagrange_errors_reach_the_user_as_one_line(ride, tmp_path):
     f = write(tmp_path, "v.toml", vehicle_toml(**{"body.mass": "5e-324"}))
     assert_handled(ride("check", f))
@@ -631,19 +626,21 @@ def _api_misuse():
     }
 
 
-@xfail("wrong types reach numpy/attribute access: AttributeError, TypeError, MemoryError")
-@pytest.mark.parametrize("case", list(_api_misuse()))
+@pytest.mark.parametrize("case", failing(
+    list(_api_misuse()), set(_api_misuse()) - {"iso8608-n_min-str"},
+    "wrong types reach numpy/attribute access: AttributeError, TypeError, MemoryError"))
 def test_b11_api_misuse_raises_the_package_errors(case):
     call = _api_misuse()[case]
     with pytest.raises(rc.RideComfortError):
         call()
 
 
-@xfail("non-finite results reach print_json(allow_nan=False): a ValueError traceback")
 @pytest.mark.parametrize(("argv", "named"), [
     (("modes", "@v", "--format", "json"), "body.mass"),
-    (("frf", "--example", "car", "--speed", "20", "--fmax", "1e300", "--fmin", "1e-300",
-      "--format", "json"), "--fmax"),
+    pytest.param(("frf", "--example", "car", "--speed", "20", "--fmax", "1e300", "--fmin",
+                  "1e-300", "--format", "json"), "--fmax", marks=xfail(
+                      "non-finite results reach print_json(allow_nan=False): a ValueError "
+                      "traceback")),
 ], ids=["modes-mass-1e-300", "frf-fmax-1e300"])
 def test_b12_non_finite_results_never_reach_json(ride, tmp_path, argv, named):
     f = write(tmp_path, "v.toml", vehicle_toml(**{"body.mass": "1e-300"}))
@@ -655,14 +652,11 @@ def test_b12_non_finite_results_never_reach_json(ride, tmp_path, argv, named):
 # ======================================================================================
 
 
-@xfail("a power distributed over a product grows a coefficient of 2**1000000 past every "
-       "limit; printing it raises ValueError")
 def test_c1_coefficient_bomb(ride, tmp_path):
     f = against_file(tmp_path, "(((2*a1)**100)**100)**100")
     assert_refused_or_differs(ride("check", "--example", "paper-4-wheel", "--against", f))
 
 
-@xfail("a sum of symbols to the power 100 passes the limits and hangs in sympy.expand")
 @pytest.mark.parametrize("formula", [
     "(" + "+".join(f"a{i}" for i in range(1, 16)) + ")**100",
     pytest.param("(a1+a2+a3+a4)**100*(b1+b2+b3+b4)**100", marks=pytest.mark.slow),
@@ -673,7 +667,6 @@ def test_c2_expansion_bomb_is_bounded(ride, tmp_path, formula):
     assert_refused_or_differs(o)
 
 
-@xfail("unknown names in --against formulas become new symbols: a typo is a DISAGREE, exit 1")
 @pytest.mark.parametrize("name", ["ccl", "foo", "nan", "inf", "oo", "zoo"])
 def test_c3_unknown_names_are_bad_input(ride, tmp_path, name):
     f = against_file(tmp_path, f"cc1 + 0*{name}" if name != "ccl" else "ccl")
@@ -750,7 +743,6 @@ def _mounts_toml(count: int) -> str:
     return text
 
 
-@xfail("vehicle._Parser.mount_layout tests collinearity over all pairs: O(k^2) in the mounts")
 def test_d5_many_mounts_in_bounded_time(ride, tmp_path):
     f = write(tmp_path, "mounts.toml", _mounts_toml(8000))
     o = ride("matrices", f, "--format", "json", timeout=2.0)
@@ -760,7 +752,6 @@ def test_d5_many_mounts_in_bounded_time(ride, tmp_path):
         assert_ok(o, json_output=True)
 
 
-@xfail("vehicle.load reads a file of any size (64 MB accepted)")
 def test_d6_huge_vehicle_file_is_refused(ride, tmp_path):
     f = tmp_path / "big.toml"
     with f.open("w", encoding="utf-8") as fh:
@@ -773,8 +764,6 @@ def test_d6_huge_vehicle_file_is_refused(ride, tmp_path):
     assert re.search(r"byte|MB", o.err), str(o)
 
 
-@xfail("every entry of --against is parsed as a formula before its size is compared with the "
-       "vehicle's (2200 x 2200: 40 s; 700 x 700: 4 s)")
 def test_d7_wrong_size_matrix_is_refused_quickly(ride, tmp_path):
     n = 700
     f = write(tmp_path, "big.json", json.dumps({"C": [[0] * n for _ in range(n)]},
@@ -976,7 +965,6 @@ _NONFINITE_ENERGIES = {
 }
 
 
-@xfail("lagrange.derive drops NaN terms (C = 0), keeps oo/zoo/complex, crashes on huge numbers")
 @pytest.mark.parametrize("case", list(_NONFINITE_ENERGIES))
 def test_f8_lagrange_refuses_non_finite_or_complex_energies(case):
     T, Pi, shown = _NONFINITE_ENERGIES[case]
@@ -1004,15 +992,15 @@ def test_g1_no_numpy_warnings_before_an_error(ride):
     assert_handled(o, mentions=("--fmax",))
 
 
-@xfail("a matrices file holding `null` gives 'error: FILE:' with no reason")
 def test_g2_error_has_a_reason(ride, tmp_path):
     f = write(tmp_path, "null.json", "null")
     line = assert_handled(ride("check", "--example", "paper-4-wheel", "--against", f))
     assert not line.rstrip().endswith(":") and "null" in line.split("null.json", 1)[1]
 
 
-@xfail("every problem is joined into one line: megabytes for many problems")
-@pytest.mark.parametrize("where", ["vehicle", "against"])
+@pytest.mark.parametrize("where", failing(
+    ["vehicle", "against"], {"vehicle"},
+    "every problem is joined into one line: megabytes for many problems"))
 def test_g3_error_line_is_bounded(ride, tmp_path, where):
     if where == "vehicle":
         text = vehicle_toml("car") + "".join(f"k{i} = 1\n" for i in range(20_000))
@@ -1024,9 +1012,7 @@ def test_g3_error_line_is_bounded(ride, tmp_path, where):
     assert re.search(r"\d{3,}", line), "the count of the problems not listed is not given"
 
 
-@xfail("an empty path or name is taken as 'not given': the default vehicle, no --against, "
-       "no --plot/--output")
-@pytest.mark.parametrize("argv", [
+@pytest.mark.parametrize("argv", failing([
     ("matrices", ""),
     ("check", "--example", "car", "--against", ""),
     ("matrices", "--example", ""),
@@ -1035,7 +1021,9 @@ def test_g3_error_line_is_bounded(ride, tmp_path, where):
      "--plot", ""),
     ("simulate", "--example", "car", "--road", "flat", "--speed", "10", "--duration", "1",
      "--output", ""),
-], ids=["file", "against", "example", "example-name", "plot", "output"])
+], {"file", "example", "example-name", "plot", "output"},
+    "an empty path or name is taken as 'not given': the default vehicle, no --plot/--output",
+    names=["file", "against", "example", "example-name", "plot", "output"]))
 def test_g4_empty_path_is_refused(ride, argv):
     assert_handled(ride(*argv))
 
@@ -1234,7 +1222,6 @@ def fuzz_dir(tmp_path_factory):
     return tmp_path_factory.mktemp("fuzz")
 
 
-@xfail("formula bombs and unknown names in --against: tracebacks, hangs, typos as DISAGREE")
 @settings(max_examples=25, suppress_health_check=[HealthCheck.too_slow,
                                                   HealthCheck.function_scoped_fixture])
 @given(formulas())
