@@ -238,7 +238,8 @@ def condense_numeric(C: Any, Kh: Any, F: Any, kept: Sequence[int], ys: Sequence[
     Returns
     -------
     tuple of ndarray
-        ``(C', Kh', F', Gq, Gh, g0)`` with the shapes of :class:`lagrange.Recovery`.
+        ``(C', Kh', F', Gq, Gh, g0)`` with the shapes of :class:`lagrange.Recovery`;
+        C' symmetric exactly (the mean of the solve's result and its transpose).
     """
     import numpy as np
 
@@ -254,6 +255,8 @@ def condense_numeric(C: Any, Kh: Any, F: Any, kept: Sequence[int], ys: Sequence[
     X = np.linalg.solve(Cyy, rhs)
     k, nh = len(kept), Kh.shape[1]
     corr = Cky @ X
-    return (C[kept][:, kept] - corr[:, :k], Kh[kept] - corr[:, k:k + nh],
+    Cs = C[kept][:, kept] - corr[:, :k]
+    Cs = 0.5 * (Cs + Cs.T)           # the Schur complement is symmetric: keep it so exactly
+    return (Cs, Kh[kept] - corr[:, k:k + nh],
             F[kept] - corr[:, k + nh:], 0.0 - X[:, :k], X[:, k:k + nh] + 0.0,
             X[:, k + nh:] + 0.0)

@@ -11,7 +11,9 @@ here by hand (the lever rule c = cr i², eq. (1), a = |x|).
 import numpy as np
 import pytest
 import sympy as sp
+from hypothesis import given, settings
 from numpy.testing import assert_allclose
+from strategies import vehicles
 from sympy.physics.mechanics import LagrangesMethod, dynamicsymbols
 
 from ridecomfort import LinearSystem, Vehicle
@@ -395,3 +397,45 @@ def test_lagranges_method_agrees_on_a_half_car():
     R = E.R
     exact_equal(s.B, sp.Matrix([[sp.diff(R, a, b) for b in E.qdot] for a in E.qdot]))
     exact_equal(s.Bh, sp.Matrix([[-sp.diff(R, a, b) for b in E.hdot] for a in E.qdot]))
+
+
+# -- exact kinematics and the two algebras -------------------------------------------------
+
+@pytest.mark.parametrize("name", example_names())
+def test_exact_kinematics_linearise_to_the_small_angle_form(name):
+    """True rotations (w = z + x sin(pitch) - y sin(roll) cos(pitch)) linearised about rest
+    give the matrices of C-2, in numbers and (for the smaller examples) in symbols."""
+    v = load_example(name)
+    small, exact = derive_system(v), derive_system(v, kinematics="exact")
+    for k in (*MATS, "F"):
+        close(getattr(exact, k), getattr(small, k))
+    if len(v.dof) <= 9:
+        s, e = derive_system(v, symbolic=True), derive_system(v, symbolic=True,
+                                                               kinematics="exact")
+        for k in (*MATS, "F"):
+            exact_equal(getattr(e, k), getattr(s, k))
+
+
+def test_exact_kinematics_are_not_quadratic():
+    """The exact energies hold sines and cosines: derive alone refuses them, linearize reads."""
+    from lagrange import NotLinearError, derive
+
+    v = load_example("car")
+    E = energies(v, symbolic=True, kinematics="exact")
+    assert E.Pi.has(sp.sin) and E.Pi.has(sp.cos)
+    with pytest.raises(NotLinearError):
+        derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
+    with pytest.raises(NotLinearError):
+        N = energies(v, kinematics="exact")
+        derive(N.T, N.Pi, N.R, N.q, N.qdot, h=N.h, hdot=N.hdot)
+
+
+@given(vehicles(max_added=2))
+@settings(max_examples=15)
+def test_the_numeric_algebra_gives_the_symbolic_path_at_the_numbers(v):
+    """One energy writer, two algebras: the numeric matrices (no sympy) are the symbolic
+    ones evaluated at the vehicle's numbers, to round-off."""
+    num = derive_system(v)
+    sym = derive_system(v, symbolic=True).numeric()
+    for k in (*MATS, "F"):
+        close(getattr(num, k), getattr(sym, k))

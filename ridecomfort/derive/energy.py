@@ -53,8 +53,9 @@ and y = -b_j (right), y pointing to the left (CONTRACT.md section 2).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..model.symbols import symbolic_vehicle
 from ..model.system import LinearSystem
@@ -66,8 +67,7 @@ __all__ = ["Element", "Energies", "energies", "derive_system", "equations", "KIN
 KINEMATICS = ("small", "exact")
 
 
-@dataclass(frozen=True)
-class Element:
+class Element(NamedTuple):
     """One physical element and what it contributes to the energies.
 
     Attributes
@@ -82,9 +82,11 @@ class Element:
         ``"mount"``.
     rate : number or sympy expression
         Its stiffness (N/m) or damping (N s/m) at its own axis.
-    deflection : sympy expression
+    deflection : sympy expression or lagrange jet
         Its compression (spring) or compression rate (damper) in the state
         variables, positive when it shortens: Pi gets ``1/2 rate deflection**2``.
+        A sympy expression (symbolic) or a jet of :mod:`lagrange` (numeric);
+        :meth:`at` evaluates either.
     """
 
     label: str
@@ -93,6 +95,19 @@ class Element:
     role: str
     rate: Any
     deflection: Any
+
+    def at(self, values: Mapping[Any, float]) -> float:
+        """The compression at a state: ``values`` maps the variables (the Energies'
+        ``q``, ``h``, ...) to numbers; variables not given are 0 in the numeric
+        algebra and must all be given in the symbolic one.  Exact for the linear
+        deflections of a small-angle model."""
+        d = self.deflection
+        if isinstance(d, int | float):
+            return float(d)
+        if hasattr(d, "xreplace"):                           # sympy
+            return float(d.xreplace(dict(values)))
+        by_id = {x.id: val for x, val in values.items()}     # a lagrange jet
+        return d.c + sum(g * by_id.get(k, 0.0) for k, g in d.g.items())
 
 
 @dataclass(frozen=True)
@@ -141,12 +156,18 @@ class Energies:
 def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "small") -> Energies:
     """T, Pi and R of a vehicle, written from its elements (module docstring).
 
+    One writer for both algebras of :mod:`lagrange`: with ``symbolic`` the
+    variables are sympy Symbols and the parameters the description's symbols
+    (:mod:`ridecomfort.model.symbols`); without, the variables are
+    :mod:`lagrange`'s numeric variables (second-order jets, no sympy) and the
+    parameters the file's numbers.
+
     Parameters
     ----------
     vehicle : Vehicle
     symbolic : bool, optional
         Write the numbers of the file as the description's symbols
-        (:mod:`ridecomfort.model.symbols`; default False: numbers, SI units).
+        (default False: numbers, SI units).
     kinematics : {"small", "exact"}, optional
         Body points by the small-angle rule C-2 (default), or by true
         rotations (to be linearised; :func:`derive_system` does it).
@@ -155,7 +176,7 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
     -------
     Energies
     """
-    import sympy
+    from lagrange import NUMERIC, SYMBOLIC
 
     from ..exceptions import InputError
 
@@ -163,22 +184,24 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         raise InputError(f"kinematics: expected one of {', '.join(KINEMATICS)}, "
                          f"got {kinematics!r}")
     if symbolic:
+        ns = SYMBOLIC
         v, values = symbolic_vehicle(vehicle)
-        half = sympy.Rational(1, 2)
     else:
-        v, values, half = vehicle, {}, 0.5
+        ns, v, values = NUMERIC, vehicle, {}
+    half = ns.half
     spatial = v.model == "spatial"
     exact = kinematics == "exact"
     nodes = [] if v.unsprung else [
         f"w{j}{side}.z" for j, a in enumerate(v.axles, start=1)
         for side in (("L", "R") if spatial else ("",)) if not _rigid(a.tire)]
     names = list(vehicle.dof) + nodes
-    q = tuple(sympy.Symbol(n) for n in names)
-    qdot = tuple(sympy.Symbol(f"{n}'") for n in names)
-    h = tuple(sympy.Symbol(n) for n in vehicle.inputs)
-    hdot = tuple(sympy.Symbol(f"{n}'") for n in vehicle.inputs)
+    q = ns.variables(names)
+    qdot = ns.variables([f"{n}'" for n in names])
+    h = ns.variables(vehicle.inputs)
+    hdot = ns.variables([f"{n}'" for n in vehicle.inputs])
     pos = dict(zip(names, q, strict=True))
     vel = dict(zip(names, qdot, strict=True))
+    road_of = dict(zip(vehicle.inputs, zip(h, hdot, strict=True), strict=True))
     T: list = []
     Pi: list = []
     R: list = []
@@ -188,13 +211,16 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         """Rise of the point (x, y) of a rigid body, and its rate (C-2, or exact)."""
         z, zd = pos[f"{body}.z"], vel[f"{body}.z"]
         th, thd = pos[f"{body}.pitch"], vel[f"{body}.pitch"]
-        ph, phd = (pos[f"{body}.roll"], vel[f"{body}.roll"]) if spatial else (0, 0)
-        yy = y if spatial else 0
+        if not spatial:
+            if not exact:
+                return z + x * th, zd + x * thd
+            return z + x * ns.sin(th), zd + x * ns.cos(th) * thd
+        ph, phd = pos[f"{body}.roll"], vel[f"{body}.roll"]
         if not exact:
-            return z + x * th - yy * ph, zd + x * thd - yy * phd
-        rise = z + x * sympy.sin(th) - yy * sympy.sin(ph) * sympy.cos(th)
-        rate = (zd + x * sympy.cos(th) * thd - yy * sympy.cos(ph) * sympy.cos(th) * phd
-                + yy * sympy.sin(ph) * sympy.sin(th) * thd)
+            return z - y * ph + x * th, zd - y * phd + x * thd
+        s_th, c_th, s_ph, c_ph = ns.sin(th), ns.cos(th), ns.sin(ph), ns.cos(ph)
+        rise = z + x * s_th - y * s_ph * c_th
+        rate = zd + x * c_th * thd - y * c_ph * c_th * phd + y * s_ph * s_th * thd
         return rise, rate
 
     def mass(dof: str, m: Any, roll: Any = None, pitch: Any = None) -> None:
@@ -204,7 +230,7 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         if pitch is not None:
             T.append(half * pitch * vel[f"{dof}.pitch"] ** 2)
         if v.gravity != 0:
-            Pi.append(v.gravity * m * pos[f"{dof}.z"])       # its weight: m g z of its CG
+            Pi.append(v.gravity * m * pos[f"{dof}.z"])      # its weight: m g z of its CG
 
     def spring(label: str, role: str, wheel: str | None, c: Any, d: Any) -> None:
         Pi.append(half * c * d**2)
@@ -240,8 +266,7 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         for side, y in sides:
             wheel = f"w{j}{side}"
             where = f"axle {j}" + {"L": " left", "R": " right", "": ""}[side]
-            road = h[vehicle.inputs.index(f"h{j}{side}")]
-            road_d = hdot[vehicle.inputs.index(f"h{j}{side}")]
+            road, road_d = road_of[f"h{j}{side}"]
             w, wd = point("body", ax.x, y)
             if v.unsprung:
                 zw, zwd = pos[f"{wheel}.z"], vel[f"{wheel}.z"]
@@ -264,8 +289,8 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
                    ax.damper_lever_ratio * (road_d - wd))
 
     massless = tuple(pos[n] for n in nodes)
-    return Energies(sympy.Add(*T), sympy.Add(*Pi), sympy.Add(*R), q, qdot, h, hdot,
-                    massless, tuple(elements), dict(values), kinematics)
+    return Energies(ns.sum(T), ns.sum(Pi), ns.sum(R), q, qdot, h, hdot, massless,
+                    tuple(elements), dict(values), kinematics)
 
 
 def _rigid(tire: Any) -> bool:
@@ -289,7 +314,7 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
     vehicle : Vehicle
     symbolic : bool, optional
         Entries in the description's symbols (sympy ImmutableMatrix) instead
-        of numbers (float ndarray, SI units).  Default False.
+        of numbers (float ndarray, SI units; no sympy).  Default False.
     kinematics : {"small", "exact"}, optional
         Body points by C-2, or by true rotations linearised (module docstring).
 
@@ -299,14 +324,10 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
         ``method="lagrange"``, DOF and inputs in CONTRACT.md section 4 order;
         ``values`` maps each symbol to the vehicle's number (symbolic only).
     """
-    import numpy as np
-
     E = energies(vehicle, symbolic=symbolic, kinematics=kinematics)
     eom = _eom(E)
     mats = {name: getattr(eom, name) for name in ("M", "B", "C", "Kh", "Bh", "F")}
     if not symbolic:
-        mats = {name: np.array(mat.tolist(), dtype=float).reshape(mat.shape)
-                for name, mat in mats.items()}
         mats["F"] = mats["F"].reshape(-1)
     return LinearSystem(**mats, dof=vehicle.dof, inputs=vehicle.inputs, n=vehicle.n,
                         p=vehicle.p, m=vehicle.m, method="lagrange", values=E.values,

@@ -224,7 +224,7 @@ def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
         x = sym(f"a{j}", -a.x, -r.x, -1.0, r.x) if a.x < 0 else sym(f"a{j}", a.x, r.x)
         b = sym(f"b{j}", a.half_track, r.half_track) if spatial else None
         c, k = _axle_rates(a, unsprung)
-        c_def, k_def = _axle_rates(r, unsprung)
+        c_def, k_def = _axle_rates(r, unsprung) if symbolic else (c, k)
         c = sym(f"c{j}", c, c_def, source=r.spring)
         k = opt(f"k{j}", k, k_def, source=r.damper)
         cg = sym(f"cg{j}", a.tire, r.tire) if unsprung else None

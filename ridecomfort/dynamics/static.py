@@ -132,17 +132,14 @@ def static_state(vehicle: Vehicle, *, warn: bool = True) -> StaticState:
         The stiffness matrix is singular (cannot happen for a valid
         description) or a result is not finite.
     """
-    import sympy
-
     from lagrange import derive
 
     from ..derive.energy import energies
 
     E = energies(vehicle)
     eom = derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot, massless=E.massless or None)
-    C = np.array(eom.C.tolist(), dtype=float)
-    F = np.array(eom.F.tolist(), dtype=float).reshape(-1)
-    Kh = np.array(eom.Kh.tolist(), dtype=float)
+    C, Kh = np.asarray(eom.C, dtype=float), np.asarray(eom.Kh, dtype=float)
+    F = np.asarray(eom.F, dtype=float).reshape(-1)
     try:
         qs = np.linalg.solve(C, F)
     except np.linalg.LinAlgError:
@@ -151,7 +148,7 @@ def static_state(vehicle: Vehicle, *, warn: bool = True) -> StaticState:
     kept = tuple(eom.q)
     at: dict[Any, float] = dict(zip(kept, qs.tolist(), strict=True))
     if E.massless:
-        ys = np.array(eom.recovery(list(qs)).tolist(), dtype=float).reshape(-1)
+        ys = np.asarray(eom.recovery(list(qs)), dtype=float).reshape(-1)
         at.update(zip(E.massless, ys.tolist(), strict=True))
     at.update({s: 0.0 for s in E.h})
     loads = -Kh.T @ qs
@@ -162,7 +159,7 @@ def static_state(vehicle: Vehicle, *, warn: bool = True) -> StaticState:
     for el in E.elements:
         if el.kind != "spring":
             continue
-        d = float(sympy.S(el.deflection).xreplace(at))
+        d = el.at(at)
         forces.append(ElementForce(el.label, el.role, el.wheel, d, float(el.rate) * d))
 
     weight, x_moment, y_moment = _weights(vehicle)
