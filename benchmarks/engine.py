@@ -246,7 +246,8 @@ def _builders(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
         E = energies(vehicle(size), symbolic=True)
 
         def run(E=E):
-            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
+            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot,
+                          massless=E.massless or None)
 
         times = side_by_side({"private": run, "public": public(run)}, rounds=rounds,
                              setup=_clear)
@@ -287,7 +288,8 @@ def _entries(sec: Section, size: Size, rounds: int, say: Callable) -> Table:
 
     poly.build = spy
     try:
-        derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
+        derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot,
+                          massless=E.massless or None)
     finally:
         poly.build = build
     groups: dict = {}
@@ -342,7 +344,8 @@ def _numeric(sec: Section, sizes: tuple, rounds: int, say: Callable) -> Table:
 
         times = side_by_side({
             "sympy path": lambda v=v: derive_system(v),
-            "sympy engine": lambda E=E: derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot),
+            "sympy engine": lambda E=E: derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot,
+                          massless=E.massless or None),
             "write": lambda v=v, P=P, q=q, qd=qd, h=h, hd=hd: write(NUMERIC, v, P, q, qd, h, hd),
             "derive": lambda jets=jets, q=q, qd=qd, h=h, hd=hd: derive(*jets, q, qd, h=h,
                                                                        hdot=hd),

@@ -225,7 +225,8 @@ def _same(ours, theirs) -> bool:
 
     if tuple(ours.shape) != tuple(theirs.shape):
         return False
-    return all(a == b or sympy.expand(a - b) == 0 for a, b in zip(ours, theirs, strict=True))
+    return all(a == b or sympy.expand(a - b) == 0 or sympy.cancel(sympy.expand(a - b)) == 0
+               for a, b in zip(ours, theirs, strict=True))
 
 
 def _system_mats(s) -> list:
@@ -275,7 +276,7 @@ def run(*, quick: bool = False, progress=None) -> Section:
     """Measure; `quick` uses three small sizes, fewer repeats and no Kane/Lagrange past 11 DOF."""
     from lagrange import derive
     from ridecomfort.derive.assembly import assemble
-    from ridecomfort.derive.crosscheck import crosscheck
+    from ridecomfort.derive.crosscheck import crosscheck, substitute_definitions
     from ridecomfort.derive.energy import derive_system, energies
 
     say = progress or (lambda msg: None)
@@ -296,7 +297,8 @@ def run(*, quick: bool = False, progress=None) -> Section:
         E = energies(v, symbolic=True)
 
         def engine(E=E):
-            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot)
+            return derive(E.T, E.Pi, E.R, E.q, E.qdot, h=E.h, hdot=E.hdot,
+                          massless=E.massless or None)
 
         cands = {
             "engine": engine,
@@ -310,7 +312,11 @@ def run(*, quick: bool = False, progress=None) -> Section:
 
         # identical matrices: engine, formal, cross-check verdict
         _clear()
-        formal = _system_mats(assemble(v, symbolic=True))
+        # the energies (engine, LagrangesMethod) are in the description's symbols: the
+        # formal side's definitions substituted; the Kane model is in the paper's own
+        paper = assemble(v, symbolic=True)
+        formal = _system_mats(substitute_definitions(paper))
+        in_paper = {"lagrange": formal, "kane": _system_mats(paper)}
         eom = engine()
         sec.checks[f"{n} DOF: engine == formal"] = all(
             _same(a, b) for a, b in zip(formal, [eom.M, eom.B, eom.C, eom.Kh, eom.Bh],
@@ -342,7 +348,7 @@ def run(*, quick: bool = False, progress=None) -> Section:
             row[f"{ref}_runs"] = len(forms)
             history[ref].append((n, row[f"{ref}_total"]))
             sec.checks[f"{n} DOF: {ref} == formal"] = all(
-                _same(a, b) for a, b in zip(formal, mats, strict=True))
+                _same(a, b) for a, b in zip(in_paper[ref], mats, strict=True))
         results.append(row)
 
     # -- tables ---------------------------------------------------------------------

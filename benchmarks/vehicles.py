@@ -97,6 +97,10 @@ def vehicle_dict(size: Size, *, seed: int = 7) -> dict[str, Any]:
             "damper": _log(rng, 5e3, 2.5e4),
             "tire": _log(rng, 8e5, 2e6),
         }
+        if not size.unsprung:
+            # rigid tires: the reduced model then has no massless wheel nodes to condense,
+            # so the symbolic engine and LagrangesMethod work on the same coordinates
+            a["tire"] = float("inf")
         if size.unsprung:
             a["tire_damping"] = float(rng.uniform(300.0, 1200.0))
             a["unsprung_mass"] = _log(rng, 300.0, 700.0)
