@@ -76,8 +76,12 @@ def added_mass_dicts(draw, *, spatial: bool, kind: str | None = None) -> dict:
 @st.composite
 def vehicle_dicts(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | None = None,
                   unsprung: bool | None = None, max_added: int = 2,
-                  kind: str | None = None) -> dict:
-    """A valid description as a plain mapping (CONTRACT.md section 3)."""
+                  kind: str | None = None, elements: bool = True) -> dict:
+    """A valid description as a plain mapping (CONTRACT.md section 3).
+
+    With `elements`, also the elements beyond the paper (anti-roll bars, solid
+    axles, masses carried by masses), drawn in every combination.
+    """
     model = model or draw(st.sampled_from(["spatial", "plane"]))
     spatial = model == "spatial"
     unsprung = draw(st.booleans()) if unsprung is None else unsprung
@@ -93,6 +97,27 @@ def vehicle_dicts(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
     d = {"model": model, "unsprung": unsprung, "body": body, "axle": axles}
     if draw(st.booleans()):
         d["gravity"] = draw(st.sampled_from([0.0, 1.62, 9.80665, 9.81]))
+    if spatial and elements:
+        for a in axles:
+            if draw(st.booleans()):
+                a["anti_roll"] = draw(_scaled(1e3, 3e5))
+        if unsprung and draw(st.booleans()):
+            a = axles[draw(st.integers(0, len(axles) - 1))]
+            a["kind"] = "solid"
+            mu = a.pop("unsprung_mass")
+            a.update(axle_mass=2 * mu, axle_roll_inertia=draw(_scaled(5.0, 500.0)),
+                     spring_half_track=a["half_track"] * draw(_scaled(0.4, 0.9)))
+    for i, am in enumerate(added):
+        am["name"] = f"mass {i + 1}"
+        if elements and i and draw(st.booleans()):
+            c = draw(st.integers(0, i - 1))                    # an earlier mass: no cycles
+            if added[c]["kind"] == "one_point" and am["kind"] == "multi_point":
+                continue                                       # a point carries no rigid body
+            am["on"] = added[c]["name"]
+            if added[c]["kind"] == "one_point":
+                am["x"] = 0.0
+                if spatial:
+                    am["y"] = 0.0
     if added:
         d["added_mass"] = added
     return d

@@ -151,11 +151,24 @@ def test_block_claims_on_every_example(name):
     assert s.block("c33").shape == (v.m, v.m)
     assert exact_equal(s.block("c21"), s.block("c12").T)
     assert exact_equal(s.block("c23"), s.block("c32").T)
+    # the paper's claims, with the conditions the elements beyond the paper set
+    coupled_wheels = any(a.solid or a.anti_roll for a in v.axles)
+    carried = [i for i, c in enumerate(v.carriers) if c is not None]
     for letter in "cbm":
         assert all(e == 0 for e in s.block(f"{letter}13"))
         assert all(e == 0 for e in s.block(f"{letter}31"))
         c33 = s.block(f"{letter}33")
-        assert all(c33[i, j] == 0 for i in range(v.m) for j in range(v.m) if i != j)
+        diagonal = all(c33[i, j] == 0 for i in range(v.m) for j in range(v.m) if i != j)
+        # [c33] is diagonal without anti-roll bars and solid axles (M's always is)
+        assert diagonal or (letter != "m" and coupled_wheels)
+    if not coupled_wheels:
+        assert all(s.C[i, j] == 0 for i in range(v.n + v.p, size) for j in range(v.n + v.p, size)
+                   if i != j)
+    # a carried mass is coupled to its carrier, not to the body: its [c12] row is zero
+    rows = [i for i, name in enumerate(v.dof) if name.split(".")[0] in
+            {f"a{k + 1}" for k in carried}]
+    for r in rows:
+        assert all(e == 0 for e in s.C[r, v.n:v.n + v.p])
     # M is block-diagonal and diagonal
     assert all(s.M[i, j] == 0 for i in range(size) for j in range(size) if i != j)
 
@@ -246,17 +259,24 @@ def rigid_motion(v: Vehicle, z0: float, roll0: float, pitch0: float):
     def w(x, y):
         return z0 - y * roll0 + x * pitch0
 
+    def where(i):     # a carried mass's position is from its carrier's CG
+        am, c = v.added_masses[i], v.carriers[i]
+        x0, y0 = (0.0, 0.0) if c is None else where(c)
+        return x0 + am.x, y0 + (am.y if v.spatial else 0.0)
+
     q = []
-    for am in v.added_masses:
-        y = am.y if v.spatial else 0.0
+    for i, am in enumerate(v.added_masses):
+        x, y = where(i)
         if am.kind == "one_point":
-            q.append(w(am.x, y))
+            q.append(w(x, y))
         else:
-            q += [w(am.x, y), roll0, pitch0] if v.spatial else [w(am.x, y), pitch0]
+            q += [w(x, y), roll0, pitch0] if v.spatial else [w(x, y), pitch0]
     q += [z0, roll0, pitch0] if v.spatial else [z0, pitch0]
     h = [w(wh.x, wh.y) for wh in v.wheels]
     if v.unsprung:
-        q += h
+        for j, a in enumerate(v.axles):
+            q += [w(a.x, 0.0), roll0] if a.solid else [w(wh.x, wh.y) for wh in v.wheels
+                                                         if wh.axle == j]
     return np.array(q), np.array(h)
 
 

@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _table(text: str) -> dict[str, str]:
-    rows = re.findall(r"^\| ([a-z ,]+) \| [^|]+ \| ([^|]+) \|$", text, flags=re.M)
+    rows = re.findall(r"^\| ([a-z ,-]+) \| [^|]+ \| ([^|]+) \|$", text, flags=re.M)
     return {name.strip(): rng.strip() for name, rng in rows}
 
 

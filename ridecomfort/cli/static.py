@@ -69,6 +69,10 @@ def format_text(state) -> str:
     width = max([len(e.label) for e in state.element_forces] + [7])
     lines += ["", f"  {'element':<{width}}  compression [mm]   force [N]"]
     for e in state.element_forces:
+        if e.role == "anti-roll":                    # a twist and a moment
+            lines.append(f"  {e.label:<{width}}  {math.degrees(e.compression):>12.4f} deg"
+                         f"  {e.force:>8.1f} N m")
+            continue
         lines.append(f"  {e.label:<{width}}  {1000 * e.compression:>16.3f}  {e.force:>10.1f}")
     worst = max(state.balance.values(), default=0.0)
     lines += ["", f"balance: the wheel loads carry the weight and its moments to {worst:.1e} "

@@ -124,14 +124,17 @@ _CACHE = "_formal_matrices"
 def _topology(vehicle: Vehicle) -> tuple:
     """All of the description a layout depends on: every field but the numbers.
 
-    ``(spatial, unsprung, axle count, ((kind, mount count) of each added
-    mass, in order))``, the arguments of :class:`_Layout`, which is given
-    nothing else.  The block sizes n, p, m, the DOF and input names (CONTRACT.md
-    section 4: by position, kind and side) and every member's place follow
-    from it.
+    ``(spatial, unsprung, ((kind, has a bar) of each axle), ((kind, mount count,
+    carrier) of each added mass, in order))``, the arguments of
+    :class:`_Layout`, which is given nothing else.  The block sizes n, p, m,
+    the DOF and input names (CONTRACT.md section 4: by position, kind and side)
+    and every member's place follow from it.
     """
-    return (vehicle.spatial, vehicle.unsprung, len(vehicle.axles),
-            tuple((am.kind, len(am.mounts)) for am in vehicle.added_masses))
+    spatial = vehicle.spatial
+    return (spatial, vehicle.unsprung,
+            tuple((a.kind, spatial and a.anti_roll != 0) for a in vehicle.axles),
+            tuple((am.kind, len(am.mounts), c)
+                  for am, c in zip(vehicle.added_masses, vehicle.carriers, strict=True)))
 
 
 _LAYOUTS: dict[tuple, _Layout] = {}   # by topology; started over past _MAX_LAYOUTS
@@ -158,22 +161,40 @@ class _Layout:
     vehicles of one topology share it.  A member is (element, flat position,
     sign, lever i, lever j) and its factor is ``sign * levers[i] *
     levers[j]``, with ``levers`` the vehicle's :func:`_levers`:
-    ``levers[0] = 1``, then the entries after the 1 of each body-point vector
-    [1, -y, x] (plane: [1, x]) of the rules.  In the rules below a vector
-    ``G`` holds those lever numbers (its z column is lever 0), so
-    ``place(..., G, sign=-1)`` places ``-G``.  Elements are numbered as in
-    :func:`_rates`.
+    ``levers[0] = 1``, then the lever arms of the rules in the order the
+    layout asks for them.  A point vector ``G`` holds lever numbers: its z
+    column is lever 0, so ``place(..., G, sign=-1)`` places ``-G``.  The
+    elements are numbered as :func:`_rates` lists them, the levers as
+    :func:`_levers` does: the groups, in order,
+
+    1. the wheel springs of the independent axles (body points [1, -y, x]);
+    2. the springs of the solid axles, two each (body points, beam points [1, -y]);
+    3. with unsprung masses the tires: of the independent wheels, then the
+       solid axles' two each (beam points [1, -y]);
+    4. the anti-roll bars (spatial model; the twist vector of the rules);
+    5. the one-point added masses' springs (points of their carriers);
+    6. the mounts of the multi-point masses (own points, then carrier points).
     """
 
-    def __init__(self, spatial: bool, unsprung: bool, n_axles: int,
-                 added: tuple[tuple[str, int], ...]):
+    def __init__(self, spatial: bool, unsprung: bool, axles: tuple[tuple[str, bool], ...],
+                 added: tuple[tuple[str, int, int | None], ...]):
         self.p = p = 3 if spatial else 2
-        self.n = n = sum(1 if kind == "one_point" else p for kind, _ in added)
-        W = n_axles * (2 if spatial else 1)                         # wheels
-        self.m = m = W if unsprung else 0
-        self.size = n + p + m
-        self.n_inputs = W
+        widths = [1 if kind == "one_point" else p for kind, _, _ in added]
+        first = np.concatenate([[0], np.cumsum(widths)]).astype(int)
+        self.n = n = int(first[-1])
+        sides = 2 if spatial else 1
+        W = len(axles) * sides                                      # wheels (road inputs)
         body = n + np.arange(p)
+        # the wheel block: a row per wheel of an independent axle, (z, roll) per solid one
+        wheel_rows: list[np.ndarray] = []
+        at = n + p
+        for kind, _ in axles:
+            size = 2 if kind == "solid" else sides
+            wheel_rows.append(at + np.arange(size) if unsprung else np.zeros(0, int))
+            at += size if unsprung else 0
+        self.m = m = at - n - p
+        self.size = N = n + p + m
+        self.n_inputs = W
         self._c: list[tuple] = []        # (element, position in C, sign, lever i, lever j)
         self._road: list[tuple] = []     # (element, position in Kh, sign, lever i, lever j)
         self.count = 0                   # elements
@@ -182,60 +203,101 @@ class _Layout:
         self.inputs: tuple[str, ...] = ()
 
         def elements(count: int) -> np.ndarray:
-            first = self.count
+            start = self.count
             self.count += count
-            return np.arange(first, self.count)
+            return np.arange(start, self.count)
 
-        def rows(count: int) -> np.ndarray:
-            """Lever numbers of `count` body-point vectors [1, -y, x]: (count, p)."""
-            first = self.levers
-            self.levers += count * (p - 1)
-            G = np.zeros((count, p), dtype=int)                     # z: levers[0] = 1
-            G[:, 1:] = np.arange(first, self.levers).reshape(count, p - 1)
+        def rows(count: int, width: int) -> np.ndarray:
+            """Lever numbers of `count` point vectors [1, -y, x][:width]: (count, width)."""
+            start = self.levers
+            self.levers += count * (width - 1)
+            G = np.zeros((count, width), dtype=int)                 # z: levers[0] = 1
+            G[:, 1:] = np.arange(start, self.levers).reshape(count, width - 1)
             return G
 
-        # wheels, axle by axle, left (y = +b) then right (y = -b)
-        e = elements(W)
-        G = rows(W)                                                 # [1, -y_w, x_w]
+        def carrier(c: int | None) -> np.ndarray:
+            """The rows of an added mass's carrier: the body, or another added mass."""
+            return body if c is None else first[c] + np.arange(widths[c])
+
+        inputs = np.arange(W).reshape(len(axles), sides)            # each axle's input columns
+        independent = [j for j, (kind, _) in enumerate(axles) if kind != "solid"]
+        solid = [j for j, (kind, _) in enumerate(axles) if kind == "solid"]
+        # 1. the independent wheels' springs, axle by axle, left (y = +b) then right
+        cols = inputs[independent].ravel()
+        e = elements(len(cols))
+        G = rows(len(cols), p)                                      # [1, -y_w, x_w]
         self.c22(e, G, body)
         if unsprung:
-            r = n + p + np.arange(W)
+            r = np.concatenate([wheel_rows[j] for j in independent]).astype(int) \
+                if independent else np.zeros(0, int)
             self.place(e, r, body, G, sign=-1)                      # [c32] (eq. 9)
             self.place(e, r, body, G, sign=-1, mirror=True)         # [c23] = [c32]^T
             self.diag(e, r)                                         # [c33]: c_w ...
-            t = elements(W)
-            self.diag(t, r)                                         # ... + c_g (eq. 8)
-            self._road.append(_member(t, r * W + np.arange(W), 1, 0, 0))      # kh3
         else:                                                       # kh2: c_S [1, -y, x]
-            pos = body[None, :] * W + np.arange(W)[:, None]
-            self._road.append(_member(e[:, None], pos, 1, 0, G))
-        # added masses in order: a one-point mass has one row, a multi-point p
-        first_row, at = [], 0
-        for kind, _ in added:
-            first_row.append(at)
-            at += 1 if kind == "one_point" else p
-        one = [k for k, (kind, _) in zip(first_row, added, strict=True) if kind == "one_point"]
-        if one:
-            r = np.array(one)
-            e = elements(len(one))
-            G = rows(len(one))                                      # [1, -eY_i, eX_i]
-            self.diag(e, r)                                         # [c11] = cc_i (eq. 6)
-            self.place(e, r, body, G, sign=-1)                      # [c12] -cc [1, -eY, eX]
-            self.place(e, r, body, G, sign=-1, mirror=True)         # [c21] = [c12]^T
-            self.c22(e, G, body)
-        mounts = [k for k, (kind, count) in zip(first_row, added, strict=True)
-                  if kind == "multi_point" for _ in range(count)]
-        if mounts:
-            K = len(mounts)
-            e = elements(K)
-            g = rows(K)                                             # own point [1, -dy, dx]
-            G = rows(K)                                             # body point [1, -Y, X]
-            own = np.array(mounts)[:, None] + np.arange(p)[None, :]
-            at_body = np.broadcast_to(body, (K, p))
-            self.outer(e, own, own, g, g)                           # [c11] of the mount
-            self.outer(e, own, at_body, g, G, sign=-1)              # [c12]
-            self.outer(e, at_body, own, G, g, sign=-1)              # [c21]
-            self.c22(e, G, body)
+            self.road(e[:, None], np.broadcast_to(body, G.shape), cols[:, None], G, 0)
+        # 2. the solid axles' springs at y = ±s: body points and beam points [1, -y]
+        for j in solid:
+            e2 = elements(2)
+            Gs, gs = rows(2, p), rows(2, 2)
+            own = np.broadcast_to(wheel_rows[j], (2, 2))
+            at_body = np.broadcast_to(body, (2, p))
+            self.c22(e2, Gs, body)                                  # [c22]
+            self.outer(e2, own, own, gs, gs)                        # [c33] of the beam
+            self.outer(e2, own, at_body, gs, Gs, sign=-1)           # [c32]
+            self.outer(e2, at_body, own, Gs, gs, sign=-1)           # [c23]
+        # 3. the tires, with unsprung masses
+        if unsprung:
+            t = elements(len(cols))
+            self.diag(t, r)                                         # [c33]: ... + c_g (eq. 8)
+            self.road(t, r, cols, 0, 0)                             # kh3 = diag(c_g)
+            for j in solid:
+                t2 = elements(2)
+                gt = rows(2, 2)                                     # beam points [1, -y_b]
+                own = np.broadcast_to(wheel_rows[j], (2, 2))
+                self.outer(t2, own, own, gt, gt)                    # [c33] of the beam
+                self.road(t2[:, None], own, inputs[j][:, None], gt, 0)       # kh3
+        # 4. the anti-roll bars: the twist, as a vector over the rows (and the inputs)
+        roll = n + 1 if spatial else None
+        for j, (kind, bar) in enumerate(axles):
+            if not bar:
+                continue
+            e4 = elements(1)
+            if kind == "solid":                                     # body roll - beam roll
+                self.twist(e4, [(roll, 0, 1), (wheel_rows[j][1], 0, -1)])
+                continue
+            q = rows(1, 2)[0, 1]                                    # lever 1/(2 b_j)
+            if unsprung:                                            # roll + (zL - zR)/(2b)
+                wl, wr = wheel_rows[j]
+                self.twist(e4, [(roll, 0, 1), (wl, q, 1), (wr, q, -1)])
+            else:                                                   # roll + (hL - hR)/(2b)
+                self.twist(e4, [(roll, 0, 1)], [(inputs[j][0], q, 1), (inputs[j][1], q, -1)])
+        # 5. the one-point masses, each on its carrier
+        for k, (kind, _, c) in enumerate(added):
+            if kind != "one_point":
+                continue
+            rc = carrier(c)
+            e5 = elements(1)
+            G = rows(1, len(rc))                                    # [1, -eY, eX] of the carrier
+            row = np.array([first[k]])
+            self.diag(e5, row)                                      # [c11] = cc_i (eq. 6)
+            self.place(e5, row, rc, G, sign=-1)                     # [c12] -cc [1, -eY, eX]
+            self.place(e5, row, rc, G, sign=-1, mirror=True)        # [c21] = [c12]^T
+            self.c22(e5, G, rc)                                     # the carrier's block
+        # 6. the mounts of the multi-point masses, each mass on its carrier
+        for k, (kind, count, c) in enumerate(added):
+            if kind != "multi_point":
+                continue
+            rc = carrier(c)
+            e6 = elements(count)
+            g = rows(count, p)                                      # own point [1, -dy, dx]
+            G = rows(count, len(rc))                                # carrier point [1, -Y, X]
+            own = np.broadcast_to(first[k] + np.arange(p), (count, p))
+            on = np.broadcast_to(rc, (count, len(rc)))
+            self.outer(e6, own, own, g, g)                          # [c11] of the mount
+            self.outer(e6, own, on, g, G, sign=-1)                  # [c12]
+            self.outer(e6, on, own, G, g, sign=-1)                  # [c21]
+            self.c22(e6, G, rc)
+        self.wheel_rows = wheel_rows
         c, road = _join(self._c), _join(self._road)
         del self._c, self._road
         self.c_elem, self.c_pos = c[:2]
@@ -244,17 +306,17 @@ class _Layout:
         self.sign, self.i, self.j = (np.concatenate(q) for q in zip(c[2:], road[2:], strict=True))
         self.split = len(self.c_pos)
         # numeric: each member's place in the (element, position) arrays
-        self.c_flat = self.c_elem * self.size**2 + self.c_pos
-        self.road_flat = self.road_elem * (self.size * W) + self.road_pos
+        self.c_flat = self.c_elem * N**2 + self.c_pos
+        self.road_flat = self.road_elem * (N * W) + self.road_pos
 
     # -- the submatrix rules, for a group of elements at once ---------------------
-    def c22(self, e: np.ndarray, G: np.ndarray, body: np.ndarray) -> None:
-        """[c22] members of springs at body points G = [1, -y, x] (eqs. 5-7).
+    def c22(self, e: np.ndarray, G: np.ndarray, rows: np.ndarray) -> None:
+        """[c22] members of springs at points G = [1, -y, x] of a carrier (eqs. 5-7).
 
         zz 1, z-roll -y, z-pitch x, roll-roll y², roll-pitch -x y, pitch-pitch x².
         """
-        rows = np.broadcast_to(body, G.shape)
-        self.outer(e, rows, rows, G, G)
+        r = np.broadcast_to(rows, G.shape)
+        self.outer(e, r, r, G, G)
 
     def outer(self, e, rows, cols, a, b, sign: int = 1) -> None:
         """Members ``sign * a_i b_j`` at (rows_i, cols_j), per element."""
@@ -271,6 +333,20 @@ class _Layout:
         """Members 1 on the diagonal at `rows`."""
         self._c.append(_member(e, np.asarray(rows) * (self.size + 1), 1, 0, 0))
 
+    def road(self, e, rows, cols, a, b) -> None:
+        """Road members ``a_i b_j`` (lever numbers) at (rows_i, input cols_j) of Kh."""
+        pos = np.asarray(rows) * self.n_inputs + np.asarray(cols)
+        self._road.append(_member(e, pos, 1, a, b))
+
+    def twist(self, e, q: list[tuple], h: list[tuple] = ()) -> None:
+        """An element of rate k over a twist ``v = Σ sign lever dof (+ Σ sign lever h)``:
+        members ``k v_q v_qᵀ`` in C and ``-k v_q v_hᵀ`` in Kh (Pi = 1/2 k v²)."""
+        for r1, l1, s1 in q:
+            for r2, l2, s2 in q:
+                self._c.append(_member(e, r1 * self.size + r2, s1 * s2, l1, l2))
+            for c2, l2, s2 in h:
+                self._road.append(_member(e, r1 * self.n_inputs + c2, -s1 * s2, l1, l2))
+
 
 def _member(e, pos, sign: int, i, j) -> tuple[np.ndarray, ...]:
     """Flat (element, position, sign, lever i, lever j) arrays, broadcast together."""
@@ -284,61 +360,97 @@ def _join(parts: list[tuple]) -> tuple[np.ndarray, ...]:
 
 
 # -- a vehicle's numbers, in the layout's order ----------------------------------------
-def _rates(par: Parameters) -> tuple[list[Any], list[Any]]:
-    """Springs (N/m) and dampers (N s/m) of the elements, numbered as in the layout.
+def _groups(par: Parameters) -> tuple[list, list, list, list]:
+    """The independent axles, the solid ones, the one-point and the multi-point masses."""
+    independent = [a for a in par.axles if a.kind != "solid"]
+    solid = [a for a in par.axles if a.kind == "solid"]
+    one = [am for am in par.added if am.kind == "one_point"]
+    multi = [am for am in par.added if am.kind == "multi_point"]
+    return independent, solid, one, multi
 
-    The wheels (their springs and dampers), then with unsprung masses the
-    tires, then the one-point masses' springs, then the mounts.
+
+def _rates(par: Parameters) -> tuple[list[Any], list[Any]]:
+    """Springs (N/m, N m/rad) and dampers (N s/m) of the elements, numbered as in the layout.
+
+    The groups of :class:`_Layout`: the independent wheels' springs and dampers,
+    the solid axles' (two each), with unsprung masses the tires, the
+    anti-roll bars (no damper), the one-point masses, the mounts.
     """
     per_axle = 2 if par.spatial else 1
-    wheels = [a for a in par.axles for _ in range(per_axle)]
-    one = [am for am in par.added if am.kind == "one_point"]
-    mounts = [mt for am in par.added if am.kind == "multi_point" for mt in am.mounts]
-    springs = [a.c for a in wheels]
-    dampers = [a.k for a in wheels]
+    independent, solid, one, multi = _groups(par)
+    wheels = [a for a in independent for _ in range(per_axle)]
+    beams = [a for a in solid for _ in range(2)]
+    mounts = [mt for am in multi for mt in am.mounts]
+    bars = [a for a in par.axles if a.bar]
+    springs = [a.c for a in wheels] + [a.c for a in beams]
+    dampers = [a.k for a in wheels] + [a.k for a in beams]
     if par.unsprung:
-        springs += [a.cg for a in wheels]
-        dampers += [a.kg for a in wheels]
+        springs += [a.cg for a in wheels] + [a.cg for a in beams]
+        dampers += [a.kg for a in wheels] + [a.kg for a in beams]
+    springs += [a.ks for a in bars]
+    dampers += [0 for _ in bars]
     springs += [am.cc for am in one] + [mt.cc for mt in mounts]
     dampers += [am.bc for am in one] + [mt.bc for mt in mounts]
     return springs, dampers
 
 
 def _levers(par: Parameters) -> list[Any]:
-    """``levers[0] = 1``, then -y, x (plane: x) of every body point, in the layout's order.
+    """``levers[0] = 1``, then the lever arms, in the order the layout asks for them.
 
-    The wheels (left y = +b, right y = -b), the one-point masses (eX, eY),
-    the mounts at their own points (dx, dy), the mounts at the body points
-    (X, Y) = (eX + dx, eY + dy).
+    The independent wheels' body points (-y, x; left y = +b, right y = -b;
+    plane: x), the solid axles' body points at ±s and beam points (-y) at ±s,
+    with unsprung masses the solid axles' tire points (-y) at ±b, the bars'
+    1/(2b) of independent axles, the one-point masses' points on their
+    carriers (-eY, eX; none on a one-point carrier), the mounts at their own
+    points (-dy, dx) and at their carriers' points (-Y, X) = (-(eY + dy), eX + dx).
     """
     spatial = par.spatial
     levers: list[Any] = [1]
+    widths = [1 if am.kind == "one_point" else (3 if spatial else 2) for am in par.added]
 
-    def point(y, x) -> None:
+    def point(y, x, width: int = 3 if spatial else 2) -> None:
+        """-y, x of a point on a carrier of `width` rows (1: a one-point mass, no arms)."""
+        if width == 1:
+            return
         if spatial:
             levers.extend((-y, x))
         else:
             levers.append(x)
 
-    for a in par.axles:
+    independent, solid, one, multi = _groups(par)
+    for a in independent:
         if spatial:
             point(a.b, a.x)
             point(-a.b, a.x)
         else:
             point(0, a.x)
-    for am in par.added:
-        if am.kind == "one_point":
-            point(am.eY, am.eX)
-    mounts = [(am, mt) for am in par.added if am.kind == "multi_point" for mt in am.mounts]
-    for _, mt in mounts:
-        point(mt.dy, mt.dx)
-    for am, mt in mounts:
-        point(am.eY + mt.dy if spatial else 0, am.eX + mt.dx)
+    for a in solid:
+        point(a.s, a.x)
+        point(-a.s, a.x)
+        levers.extend((-a.s, a.s))                                 # the beam at ±s
+    if par.unsprung:
+        for a in solid:
+            levers.extend((-a.b, a.b))                             # the beam at ±b
+    for a in par.axles:
+        if a.bar and a.kind != "solid":
+            levers.append(1 / (2 * a.b))
+    rigid = 3 if spatial else 2                                    # the body's rows
+
+    def on(am) -> int:
+        return rigid if am.carrier is None else widths[am.carrier]
+
+    for am in one:
+        point(am.eY, am.eX, on(am))
+    for am in multi:
+        for mt in am.mounts:
+            point(mt.dy, mt.dx)
+        for mt in am.mounts:
+            point(am.eY + mt.dy if spatial else 0, am.eX + mt.dx, on(am))
     return levers
 
 
 def _masses(par: Parameters) -> list[Any]:
-    """Diagonal of M: [m11], [m22], [m33] (eq. 10)."""
+    """Diagonal of M: [m11], [m22], [m33] (eq. 10); a solid axle's beam: mass, roll inertia."""
     def body(z, roll, pitch):
         return [z, roll, pitch] if par.spatial else [z, pitch]
 
@@ -348,7 +460,8 @@ def _masses(par: Parameters) -> list[Any]:
     diag += body(par.M, par.Ix, par.Iy)
     if par.unsprung:
         per_axle = 2 if par.spatial else 1
-        diag += [a.mu for a in par.axles for _ in range(per_axle)]
+        for a in par.axles:
+            diag += [a.mb, a.Ib] if a.kind == "solid" else [a.mu] * per_axle
     return diag
 
 
@@ -390,8 +503,9 @@ def _loads(par: Parameters) -> list[Any]:
     Gravity g acts at every mass's CG: ``f1`` is ``-g m_i`` in the z row of
     each added mass (0 in its roll and pitch rows: its CG is its point of
     reference), ``f2 = [-g M, 0, 0]`` (plane ``[-g M, 0]``: the body CG is the
-    origin, so its weight has no moment), ``f3 = -g mu_j`` per wheel.  In the
-    reduced model there is no f3: the wheels' weight is not in the model.
+    origin, so its weight has no moment), ``f3 = -g mu_j`` per wheel and
+    ``[-g mb_j, 0]`` per solid axle.  In the reduced model there is no f3: the
+    wheels' weight is not in the model.
     """
     g = par.g
     rows: list[Any] = []
@@ -401,7 +515,8 @@ def _loads(par: Parameters) -> list[Any]:
     rows += [-g * par.M] + [0] * (2 if par.spatial else 1)
     if par.unsprung:
         per_axle = 2 if par.spatial else 1
-        rows += [-g * a.mu for a in par.axles for _ in range(per_axle)]
+        for a in par.axles:
+            rows += [-g * a.mb, 0] if a.kind == "solid" else [-g * a.mu] * per_axle
     return rows
 
 

@@ -221,7 +221,7 @@ class Topology:
             fields = {f: getattr(obj, f) for f in obj.__dataclass_fields__}
             return replace(obj, **{f: each(v) if isinstance(v, tuple) or hasattr(
                 v, "__dataclass_fields__") else value(v) for f, v in fields.items()
-                if f != "kind"})
+                if f not in ("kind", "carrier", "bar")})
 
         s = self._symbolic
         return replace(s, M=value(s.M), Ix=value(s.Ix), Iy=value(s.Iy), g=value(s.g),

@@ -79,7 +79,7 @@ class Element(NamedTuple):
         The wheel it belongs to (``"w2L"``), for tires and suspension elements.
     role : str
         ``"suspension"``, ``"tire"``, ``"seat"`` (a one-point mass's spring),
-        ``"mount"``.
+        ``"mount"``, ``"anti-roll"`` (a bar: rate in N m/rad, its twist in rad).
     rate : number or sympy expression
         Its stiffness (N/m) or damping (N s/m) at its own axis.
     deflection : sympy expression or lagrange jet
@@ -208,8 +208,13 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
     elements: list[Element] = []
 
     def point(body: str, x: Any, y: Any) -> tuple[Any, Any]:
-        """Rise of the point (x, y) of a rigid body, and its rate (C-2, or exact)."""
+        """Rise of the point (x, y) of a rigid body, and its rate (C-2, or exact).
+
+        A one-point added mass has no rotation: every point of it rises with its z.
+        """
         z, zd = pos[f"{body}.z"], vel[f"{body}.z"]
+        if f"{body}.pitch" not in pos:
+            return z, zd
         th, thd = pos[f"{body}.pitch"], vel[f"{body}.pitch"]
         if not spatial:
             if not exact:
@@ -222,6 +227,14 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         rise = z + x * s_th - y * s_ph * c_th
         rate = zd + x * c_th * thd - y * c_ph * c_th * phd + y * s_ph * s_th * thd
         return rise, rate
+
+    def beam(axle: str, y: Any) -> tuple[Any, Any]:
+        """Rise of the point at y of a solid axle's beam (bounce z_a, roll phi_a), and its rate."""
+        z, zd = pos[f"{axle}.z"], vel[f"{axle}.z"]
+        ph, phd = pos[f"{axle}.roll"], vel[f"{axle}.roll"]
+        if not exact:
+            return z - y * ph, zd - y * phd
+        return z - y * ns.sin(ph), zd - y * ns.cos(ph) * phd
 
     def mass(dof: str, m: Any, roll: Any = None, pitch: Any = None) -> None:
         T.append(half * m * vel[f"{dof}.z"] ** 2)
@@ -242,27 +255,63 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
         R.append(half * k * dv**2)
         elements.append(Element(label, "damper", wheel, role, k, dv))
 
+    def solid_axle(j: int, ax: Any) -> None:
+        """A beam with bounce and roll: springs and dampers at ±s, tires at ±b, its bar."""
+        axle = f"axle{j}"
+        T.append(half * ax.axle_mass * vel[f"{axle}.z"] ** 2)
+        T.append(half * ax.axle_roll_inertia * vel[f"{axle}.roll"] ** 2)
+        if v.gravity != 0:
+            Pi.append(v.gravity * ax.axle_mass * pos[f"{axle}.z"])
+        for side, sign in (("L", 1), ("R", -1)):
+            where, wheel = f"axle {j} {'left' if sign > 0 else 'right'}", f"w{j}{side}"
+            s, b = sign * ax.spring_half_track, sign * ax.half_track
+            w, wd = point("body", ax.x, s)
+            u, ud = beam(axle, s)
+            spring(f"{where} suspension spring", "suspension", wheel, ax.spring,
+                   ax.lever_ratio * (u - w))
+            damper(f"{where} suspension damper", "suspension", wheel, ax.damper,
+                   ax.damper_lever_ratio * (ud - wd))
+            road, road_d = road_of[f"h{j}{side}"]
+            t, td = beam(axle, b)
+            spring(f"{where} tire", "tire", wheel, ax.tire, road - t)
+            damper(f"{where} tire damping", "tire", wheel, ax.tire_damping, road_d - td)
+        if ax.anti_roll != 0:
+            # on a beam the bar's links sit on the beam: it resists the relative roll
+            twist = pos["body.roll"] - pos[f"{axle}.roll"]
+            spring(f"axle {j} anti-roll bar", "anti-roll", None, ax.anti_roll,
+                   ax.anti_roll_lever_ratio * twist)
+
     mass("body", v.body.mass, v.body.roll_inertia, v.body.pitch_inertia)
 
+    carriers = vehicle.carriers
     for i, am in enumerate(v.added_masses, start=1):
         a = f"a{i}"
+        # its carrier: the body, or the added mass it stands on (x, y from that one's CG)
+        on = "body" if carriers[i - 1] is None else f"a{carriers[i - 1] + 1}"
+        what = "" if on == "body" else f" (on added mass {carriers[i - 1] + 1})"
         if am.kind == "one_point":
             mass(a, am.mass)
-            w, wd = point("body", am.x, am.y)
-            # the mass sits on its spring: compressed when it moves down relative to the body
-            spring(f"added mass {i} spring", "seat", None, am.spring, w - pos[f"{a}.z"])
-            damper(f"added mass {i} damper", "seat", None, am.damper, wd - vel[f"{a}.z"])
+            w, wd = point(on, am.x, am.y)
+            # the mass sits on its spring: compressed when it moves down relative to the carrier
+            spring(f"added mass {i} spring{what}", "seat", None, am.spring, w - pos[f"{a}.z"])
+            damper(f"added mass {i} damper{what}", "seat", None, am.damper,
+                   wd - vel[f"{a}.z"])
             continue
         mass(a, am.mass, am.roll_inertia, am.pitch_inertia)
         for k, mt in enumerate(am.mounts, start=1):
             own, own_d = point(a, mt.dx, mt.dy)
             bx, by = am.x + mt.dx, (am.y + mt.dy) if spatial else None
-            w, wd = point("body", bx, by)
-            spring(f"added mass {i} mount {k} spring", "mount", None, mt.spring, w - own)
-            damper(f"added mass {i} mount {k} damper", "mount", None, mt.damper, wd - own_d)
+            w, wd = point(on, bx, by)
+            spring(f"added mass {i} mount {k} spring{what}", "mount", None, mt.spring, w - own)
+            damper(f"added mass {i} mount {k} damper{what}", "mount", None, mt.damper,
+                   wd - own_d)
 
     for j, ax in enumerate(v.axles, start=1):
+        if ax.solid:
+            solid_axle(j, ax)
+            continue
         sides = (("L", ax.half_track), ("R", -ax.half_track)) if spatial else (("", None),)
+        travel = {}
         for side, y in sides:
             wheel = f"w{j}{side}"
             where = f"axle {j}" + {"L": " left", "R": " right", "": ""}[side]
@@ -278,6 +327,7 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
                        ax.damper_lever_ratio * (zwd - wd))
                 spring(f"{where} tire", "tire", wheel, ax.tire, road - zw)
                 damper(f"{where} tire damping", "tire", wheel, ax.tire_damping, road_d - zwd)
+                travel[side] = zw - w
                 continue
             # reduced model: a massless wheel node y between the spring's lever and the tire
             node = road if _rigid(ax.tire) else pos[f"{wheel}.z"]
@@ -287,6 +337,12 @@ def energies(vehicle: Vehicle, *, symbolic: bool = False, kinematics: str = "sma
                 spring(f"{where} tire", "tire", wheel, ax.tire, road - node)
             damper(f"{where} suspension damper", "suspension", wheel, ax.damper,
                    ax.damper_lever_ratio * (road_d - wd))
+            travel[side] = road - w                # the bar acts body to road here
+        if spatial and ax.anti_roll != 0:
+            # the bar is twisted by the difference of the two wheels' travels over the track
+            twist = (travel["L"] - travel["R"]) / (2 * ax.half_track)
+            spring(f"axle {j} anti-roll bar", "anti-roll", None, ax.anti_roll,
+                   ax.anti_roll_lever_ratio * twist)
 
     massless = tuple(pos[n] for n in nodes)
     return Energies(ns.sum(T), ns.sum(Pi), ns.sum(R), q, qdot, h, hdot, massless,

@@ -4,8 +4,10 @@ Draws valid descriptions (CONTRACT.md section 3) over the whole class the
 description allows: 2-4 axles (or any range), both models, with and without
 unsprung masses, one-point and multi-point added masses with 2-5 mounts,
 lever ratios, zero and non-zero dampers, rigid and elastic tires in the
-reduced model, and gravity (standard, other planets', none).  Seeded with
-:class:`numpy.random.Generator`, so a family is reproducible from its seed.
+reduced model, gravity (standard, other planets', none), and the elements
+beyond the paper: anti-roll bars, solid axles, masses carried by masses.
+Seeded with :class:`numpy.random.Generator`, so a family is reproducible from
+its seed.
 """
 
 from __future__ import annotations
@@ -108,7 +110,43 @@ def random_vehicle_dict(rng: np.random.Generator, *, axles: tuple[int, int] = (2
         d["added_mass"] = added
     if rng.random() < 0.3:                  # else the default, standard gravity
         d["gravity"] = float(rng.choice([0.0, 1.62, 3.71, 9.81]))
+    _beyond_the_paper(rng, d, spatial, unsprung)
     return d
+
+
+def _beyond_the_paper(rng: np.random.Generator, d: dict[str, Any], spatial: bool,
+                      unsprung: bool) -> None:
+    """Anti-roll bars, solid axles and masses carried by masses, drawn into `d`."""
+    if spatial:
+        for a in d["axle"]:
+            if rng.random() < 0.35:
+                a["anti_roll"] = _log(rng, 1e3, 3e5)
+                if rng.random() < 0.4:
+                    a["anti_roll_lever_ratio"] = _u(rng, 0.5, 1.2)
+        if unsprung and rng.random() < 0.35:
+            a = d["axle"][int(rng.integers(len(d["axle"])))]
+            a["kind"] = "solid"
+            mu = a.pop("unsprung_mass")
+            a["axle_mass"] = 2.0 * mu * _u(rng, 1.0, 1.6)
+            a["axle_roll_inertia"] = a["axle_mass"] * a["half_track"] ** 2 * _u(rng, 0.3, 0.7)
+            a["spring_half_track"] = a["half_track"] * _u(rng, 0.45, 0.9)
+    added = d.get("added_mass", [])
+    for i, am in enumerate(added):
+        am["name"] = f"mass {i + 1}"
+    for i in range(1, len(added)):
+        if rng.random() < 0.4:
+            c = int(rng.integers(i))                 # an earlier mass: no cycles
+            if added[c]["kind"] == "one_point" and added[i]["kind"] == "multi_point":
+                continue                             # a point cannot carry a rigid body
+            added[i]["on"] = added[c]["name"]
+            if added[c]["kind"] == "one_point":      # a point carries at its CG
+                added[i]["x"] = 0.0
+                if spatial:
+                    added[i]["y"] = 0.0
+            else:
+                added[i]["x"] = _u(rng, -0.5, 0.5)
+                if spatial:
+                    added[i]["y"] = _u(rng, -0.4, 0.4)
 
 
 def random_vehicles(count: int, *, seed: int | None = 0, axles: tuple[int, int] = (2, 4),

@@ -15,7 +15,9 @@ these formulas as it proves the block rules:
   ``c_Σ = c_w``;
 - the axle positions as the paper writes them, ``a_j`` ahead of the CG and
   ``-a_j`` behind it (a_j > 0), and the wheels of axle j at ``y = ±b_j``
-  (left +, as y points to the left).
+  (left +, as y points to the left);
+- beyond the paper: the anti-roll bar's rate at the wheels by the same
+  lever rule, ``k_s = k_a (l_a/L)²``.
 
 Symbolic mode replaces every parameter by the paper's symbol (CONTRACT.md
 section 6; plain sympy symbols, so ``sympy.Symbol("c1")`` compares equal):
@@ -35,6 +37,8 @@ its position (signed)         ``eX{i}``, ``eY{i}``
 one-point spring, damper      ``cc{i}``, ``bc{i}``
 mount k of mass i             ``dx{i}_{k}``, ``dy{i}_{k}``, ``cc{i}_{k}``, ``bc{i}_{k}``
 gravity                       ``g``
+anti-roll bar of axle j       ``ks{j}``, rate at the wheels, N m/rad
+solid axle j                  ``mb{j}``, ``Ib{j}`` (beam), ``s{j}`` (spring half track)
 ============================  =========================================
 
 and :attr:`Parameters.definitions` gives each of them in the description's
@@ -56,7 +60,7 @@ from ..model.symbols import symbolic_vehicle
 from ..model.vehicle import Axle, Vehicle
 
 __all__ = ["Parameters", "AxleParameters", "AddedParameters", "MountParameters", "parameters",
-           "wheel_rate", "damper_rate", "series_rate"]
+           "wheel_rate", "damper_rate", "series_rate", "bar_rate"]
 
 
 def wheel_rate(spring: Any, lever_ratio: Any) -> Any:
@@ -67,6 +71,11 @@ def wheel_rate(spring: Any, lever_ratio: Any) -> Any:
 def damper_rate(damper: Any, lever_ratio: Any) -> Any:
     """The same for the damper: ``k_w = k_r (l_k/L)²``, N s/m at the wheel."""
     return damper * lever_ratio**2
+
+
+def bar_rate(anti_roll: Any, lever_ratio: Any) -> Any:
+    """The anti-roll bar's rate at the wheels, ``k_s = k_a (l_a/L)²`` (the lever rule), N m/rad."""
+    return anti_roll * lever_ratio**2
 
 
 def series_rate(wheel: Any, tire: Any) -> Any:
@@ -96,7 +105,12 @@ class AxleParameters:
     x : signed position, m.  b : half track, m (None in the plane model).
     c, k : wheel-rate spring and damper (reduced model: c_Σ and k_w), N/m, N s/m.
     cg, kg : tire stiffness and damping (unsprung model only, else None).
-    mu : unsprung mass per wheel, kg (unsprung model only, else None).
+    mu : unsprung mass per wheel, kg (independent axles of the unsprung model, else None).
+    kind : {"independent", "solid"}
+    ks : anti-roll bar rate at the wheels, N m/rad (0: none; spatial model).
+    bar : bool, whether the axle has a bar (the topology's, whatever the numbers).
+    s : spring half track of a solid axle, m (else None).
+    mb, Ib : beam mass (kg) and roll inertia (kg m²) of a solid axle (else None).
     """
 
     x: Any
@@ -106,6 +120,12 @@ class AxleParameters:
     cg: Any
     kg: Any
     mu: Any
+    kind: str = "independent"
+    ks: Any = 0
+    s: Any = None
+    mb: Any = None
+    Ib: Any = None
+    bar: bool = False
 
 
 @dataclass(frozen=True)
@@ -120,7 +140,11 @@ class MountParameters:
 
 @dataclass(frozen=True)
 class AddedParameters:
-    """One added mass: kind, m (kg), Ixa, Iya (kg m²), eX, eY (m), cc, bc, mounts."""
+    """One added mass: kind, m (kg), Ixa, Iya (kg m²), eX, eY (m), cc, bc, mounts.
+
+    ``carrier`` is the index of the added mass that carries it (None: the body);
+    ``eX``, ``eY`` are then from that mass's CG.
+    """
 
     kind: str
     m: Any
@@ -131,6 +155,7 @@ class AddedParameters:
     cc: Any
     bc: Any
     mounts: tuple[MountParameters, ...]
+    carrier: int | None = None
 
 
 @dataclass(frozen=True)
@@ -229,8 +254,19 @@ def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
         k = opt(f"k{j}", k, k_def, source=r.damper)
         cg = sym(f"cg{j}", a.tire, r.tire) if unsprung else None
         kg = opt(f"kg{j}", a.tire_damping, r.tire_damping) if unsprung else None
-        mu = sym(f"mu{j}", a.unsprung_mass, r.unsprung_mass) if unsprung else None
-        axles.append(AxleParameters(x, b, c, k, cg, kg, mu))
+        mu = sym(f"mu{j}", a.unsprung_mass, r.unsprung_mass) if unsprung and not a.solid \
+            else None
+        ks = 0
+        if spatial and a.anti_roll != 0:
+            ks = sym(f"ks{j}", bar_rate(a.anti_roll, a.anti_roll_lever_ratio),
+                     bar_rate(r.anti_roll, r.anti_roll_lever_ratio), source=r.anti_roll)
+        s = mb = Ib = None
+        if a.solid:
+            s = sym(f"s{j}", a.spring_half_track, r.spring_half_track)
+            mb = sym(f"mb{j}", a.axle_mass, r.axle_mass)
+            Ib = sym(f"Ib{j}", a.axle_roll_inertia, r.axle_roll_inertia)
+        axles.append(AxleParameters(x, b, c, k, cg, kg, mu, a.kind, ks, s, mb, Ib,
+                                    bar=spatial and a.anti_roll != 0))
 
     added = []
     for i, (am, r) in enumerate(zip(vehicle.added_masses, raw.added_masses, strict=True),
@@ -238,10 +274,11 @@ def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
         m = sym(f"m{i}", am.mass, r.mass)
         eX = sym(f"eX{i}", am.x, r.x)
         eY = sym(f"eY{i}", am.y, r.y) if spatial else None
+        carrier = vehicle.carriers[i - 1]
         if am.kind == "one_point":
             added.append(AddedParameters(am.kind, m, None, None, eX, eY,
                                          sym(f"cc{i}", am.spring, r.spring),
-                                         opt(f"bc{i}", am.damper, r.damper), ()))
+                                         opt(f"bc{i}", am.damper, r.damper), (), carrier))
             continue
         Ixa = sym(f"Ixa{i}", am.roll_inertia, r.roll_inertia) if spatial else None
         Iya = sym(f"Iya{i}", am.pitch_inertia, r.pitch_inertia)
@@ -254,7 +291,7 @@ def parameters(vehicle: Vehicle, *, symbolic: bool = False) -> Parameters:
             )
             for k, (mt, rm) in enumerate(zip(am.mounts, r.mounts, strict=True), start=1)
         )
-        added.append(AddedParameters(am.kind, m, Ixa, Iya, eX, eY, None, None, mounts))
+        added.append(AddedParameters(am.kind, m, Ixa, Iya, eX, eY, None, None, mounts, carrier))
 
     return Parameters(M, Ix, Iy, tuple(axles), tuple(added), spatial, unsprung, symbolic,
                       values, definitions, g, sources)

@@ -44,11 +44,11 @@ class ElementForce:
     ----------
     label : str
         ``"axle 1 left suspension spring"``, ``"axle 1 left tire"``, ...
-    role : {"suspension", "tire", "seat", "mount"}
+    role : {"suspension", "tire", "seat", "mount", "anti-roll"}
     wheel : str or None
-    compression : float, m
+    compression : float, m (an anti-roll bar: its twist, rad)
         At the element's own axis, positive when shortened.
-    force : float, N
+    force : float, N (an anti-roll bar: its moment, N m)
         ``rate * compression``, positive in compression.
     """
 
@@ -188,12 +188,39 @@ def static_state(vehicle: Vehicle, *, warn: bool = True) -> StaticState:
 
 
 def _weights(vehicle: Vehicle) -> tuple[float, float, float]:
-    """Total weight (N) of the masses in the model, and its moments x m g, y m g about the CG."""
+    """Total weight (N) of the masses in the model, and its moments x m g, y m g about the CG.
+
+    A mass carried by another has its position from its carrier's CG, so the
+    positions are summed along the chain of carriers.  A one-point mass moves
+    as a point and takes no moment: what it carries loads it at its own point
+    (the description requires x = y = 0 there), so the weight of a mass whose
+    chain passes through one-point masses reaches the body at the point of the
+    last of them (the nearest the body), and its moment is taken there.
+    """
     g = vehicle.gravity
+    added = vehicle.added_masses
     parts = [(vehicle.body.mass, 0.0, 0.0)]
-    parts += [(am.mass, am.x, am.y or 0.0) for am in vehicle.added_masses]
+
+    def where(i: int) -> tuple[float, float]:
+        """The absolute (x, y) of added mass i's CG."""
+        c = vehicle.carriers[i]
+        x0, y0 = (0.0, 0.0) if c is None else where(c)
+        return x0 + added[i].x, y0 + (added[i].y or 0.0)
+
+    def load_point(i: int) -> tuple[float, float]:
+        point, k = where(i), i
+        while k is not None:
+            if added[k].kind == "one_point":
+                point = where(k)
+            k = vehicle.carriers[k]
+        return point
+
+    parts += [(am.mass, *load_point(i)) for i, am in enumerate(added)]
     if vehicle.unsprung:
         for a in vehicle.axles:
+            if a.solid:
+                parts.append((a.axle_mass, a.x, 0.0))
+                continue
             for y in ((a.half_track, -a.half_track) if vehicle.spatial else (0.0,)):
                 parts.append((a.unsprung_mass, a.x, y))
     return (g * sum(m for m, _, _ in parts), g * sum(m * x for m, x, _ in parts),

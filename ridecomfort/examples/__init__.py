@@ -5,6 +5,9 @@
 ``bus``            3 axles, air springs, two seats
 ``truck-8-wheel``  4 axles in the paper's order 1, 3, 2, 4; seat, power unit on 4 mounts, cargo
 ``half-car``       the plane model (bounce, pitch)
+``car-anti-roll``  ``car`` with front and rear anti-roll bars
+``bus-solid-axle`` ``bus`` with a solid (beam) drive axle
+``truck-cab``      2 solid axles with bars, a cab on 4 mounts, a driver seat on the cab
 """
 
 from __future__ import annotations
@@ -24,6 +27,9 @@ EXAMPLES = {
     "truck-8-wheel": "the paper's 8-wheel truck (axles 1, 3, 2, 4): seat, 4-mount power "
     "unit, cargo",
     "half-car": "plane half car (bounce, pitch) with unsprung masses and a seat",
+    "car-anti-roll": "the two-axle car with front and rear anti-roll bars",
+    "bus-solid-axle": "the three-axle coach with a solid (beam) drive axle",
+    "truck-cab": "two-axle truck on solid axles with bars, a cab on 4 mounts, a seat in the cab",
 }
 
 

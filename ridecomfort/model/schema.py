@@ -74,8 +74,12 @@ STIFFNESS = Quantity("spring, tire stiffness", "N/m", 1e-3, 1e10, "positive")
 DAMPING = Quantity("damping", "N s/m", 1e-6, 1e8, "nonneg")
 RATIO = Quantity("lever ratio", "", 1e-3, 1e3, "positive")
 ACCELERATION = Quantity("gravity", "m/s²", 0.0, 100.0, "nonneg")
+ROLL_STIFFNESS = Quantity("anti-roll stiffness", "N m/rad", 1e-3, 1e9, "nonneg")
 #: Every kind of number, in the order of the tables of ranges.
-QUANTITIES = (MASS, INERTIA, POSITION, HALF_TRACK, STIFFNESS, DAMPING, RATIO, ACCELERATION)
+QUANTITIES = (MASS, INERTIA, POSITION, HALF_TRACK, STIFFNESS, DAMPING, RATIO, ACCELERATION,
+              ROLL_STIFFNESS)
+#: The kinds of axle.
+AXLE_KINDS = ("independent", "solid")
 
 #: Counts, with their limits: large enough for a road train or a rig, small
 #: enough that a typo cannot ask for gigabytes.
@@ -92,8 +96,10 @@ class Key:
     quantity : Quantity or None
     needed : str
         ``"required"``, ``"optional"``, ``"spatial"`` (required in the
-        spatial model, ignored in the plane model), ``"unsprung"`` (required
-        with unsprung masses, ignored without), ``"unsprung optional"``.
+        spatial model, ignored in the plane model), ``"spatial optional"``,
+        ``"unsprung"`` (required with unsprung masses, ignored without),
+        ``"unsprung optional"``, ``"solid"`` (required for a solid axle, an
+        error on an independent one).
     default : Any
         The value of an optional key left out (None: see its description).
     doc : str
@@ -131,9 +137,18 @@ TABLES: Mapping[str, tuple[Key, ...]] = {
         Key("tire", STIFFNESS, "optional", math.inf, "c_g per wheel (required with unsprung "
             "masses; default inf = rigid in the reduced model)"),
         Key("tire_damping", DAMPING, "unsprung optional", 0.0, "per wheel"),
-        Key("unsprung_mass", MASS, "unsprung", doc="per wheel"),
+        Key("unsprung_mass", MASS, "unsprung", doc="per wheel (independent axle)"),
         Key("number", None, "optional", None, "the axle's number in symbols (default: its "
             "position in the list)"),
+        Key("kind", None, "optional", "independent", "'independent' (a DOF per wheel) or "
+            "'solid' (a beam: bounce and roll)"),
+        Key("anti_roll", ROLL_STIFFNESS, "spatial optional", 0.0, "anti-roll bar: torsional "
+            "rate as seen at the wheels (0: none)"),
+        Key("anti_roll_lever_ratio", RATIO, "spatial optional", 1.0, "the bar's lever ratio"),
+        Key("axle_mass", MASS, "solid", doc="the whole beam of a solid axle, with its wheels"),
+        Key("axle_roll_inertia", INERTIA, "solid", doc="the beam's, about its centre"),
+        Key("spring_half_track", HALF_TRACK, "solid", doc="the springs and dampers of a solid "
+            "axle at y = ±spring_half_track (its tires at ±half_track)"),
     ),
     "added_mass one_point": (
         Key("name", None, "optional", None, "free text (default 'added mass i')"),
@@ -143,6 +158,8 @@ TABLES: Mapping[str, tuple[Key, ...]] = {
         Key("y", POSITION, "spatial", doc="e_Y of its CG from the body CG"),
         Key("spring", STIFFNESS, "required", doc="cc_i"),
         Key("damper", DAMPING, "optional", 0.0, "bc_i"),
+        Key("on", None, "optional", None, "the name of the added mass that carries it "
+            "(default: the body); x, y then from that mass's CG"),
     ),
     "added_mass multi_point": (
         Key("name", None, "optional", None, "free text (default 'added mass i')"),
@@ -154,6 +171,8 @@ TABLES: Mapping[str, tuple[Key, ...]] = {
         Key("y", POSITION, "spatial", doc="e_Y of its CG from the body CG"),
         Key("mount", None, "required",
             doc="[[added_mass.mount]], 3 or more (plane: 2 distinct dx)"),
+        Key("on", None, "optional", None, "the name of the added mass that carries it "
+            "(default: the body); x, y then from that mass's CG"),
     ),
     "mount": (
         Key("dx", POSITION, "required", doc="from the mass's own CG"),
@@ -227,7 +246,7 @@ class _Parser:
 
     @staticmethod
     def _used(key: Key, spatial: bool, unsprung: bool) -> bool:
-        if key.needed == "spatial":
+        if key.needed.startswith("spatial"):
             return spatial
         if key.needed.startswith("unsprung"):
             return unsprung
@@ -246,8 +265,8 @@ class _Parser:
         if not self._used(spec, spatial, unsprung):
             return None
         if key not in data:
-            needed = spec.needed in ("required", "spatial", "unsprung") if required is None \
-                else required
+            needed = spec.needed in ("required", "spatial", "unsprung", "solid") \
+                if required is None else required
             if needed:
                 reason = why or {"spatial": "in the spatial model",
                                  "unsprung": "when unsprung = true"}.get(spec.needed, "")
@@ -356,6 +375,7 @@ class _Parser:
             am = self.added_mass(raw, f"added_mass[{i}]", i, spatial)
             if am is not None:
                 added.append(am)
+        self.carriers(added, len(added_raw or []))
         if self.problems:
             raise self.error()
         return Vehicle(name=name, model=model, unsprung=unsprung, body=body,
@@ -390,16 +410,35 @@ class _Parser:
             ok = ok and len(self.problems) == before
             return v
 
+        kind = self.choice(d, "kind", path, AXLE_KINDS, "independent")
+        solid = kind == "solid"
+        if solid and not (spatial and unsprung):
+            self.fail(f"{path}.kind", "'solid' needs model = 'spatial' and unsprung = true "
+                      "(its beam rolls, on its tires)")
+            ok = False
+        wrong = ("unsprung_mass",) if solid else ("axle_mass", "axle_roll_inertia",
+                                                  "spring_half_track")
+        for key in wrong:
+            if key in d:
+                self.fail(f"{path}.{key}", "only for a solid axle (kind = 'solid')" if not solid
+                          else "not used by a solid axle: give axle_mass, the whole beam's")
+                ok = False
         x = num("x")
         b = num("half_track")
         spring = num("spring")
         damper = num("damper")
         lever = num("lever_ratio")
         dlever = num("damper_lever_ratio", default=lever)
+        bar = num("anti_roll")
+        bar_lever = num("anti_roll_lever_ratio")
+        beam = roll = s = None
         if unsprung:
             tire = num("tire", required=True, why="when unsprung = true")
             tdamp = num("tire_damping")
-            mu = num("unsprung_mass")
+            mu = None if solid else num("unsprung_mass")
+            if solid:
+                beam, roll, s = (num(k, required=True, why="for a solid axle")
+                                 for k in ("axle_mass", "axle_roll_inertia", "spring_half_track"))
         else:
             tire = num("tire", allow_inf=True)
             tdamp, mu = 0.0, None
@@ -413,7 +452,10 @@ class _Parser:
                 number = v
         if not ok:
             return None
-        return Axle(x, b, spring, damper, lever, dlever, tire, tdamp, mu, number)
+        if not spatial:
+            bar, bar_lever = 0.0, 1.0           # accepted and ignored: no roll in the plane
+        return Axle(x, b, spring, damper, lever, dlever, tire, tdamp, mu, number, kind,
+                    bar or 0.0, bar_lever if bar_lever is not None else 1.0, beam, roll, s)
 
     def axle_set(self, axles: list[Axle], count: int) -> None:
         if len(axles) != count or count < 2:
@@ -448,11 +490,17 @@ class _Parser:
             return v
 
         mass, x, y = num("mass"), num("x"), num("y")
+        on = None
+        if "on" in d:
+            on = d["on"]
+            if not isinstance(on, str) or not on.strip():
+                self.fail(f"{path}.on", "must be the name of another added mass", on)
+                ok, on = False, None
         if kind == "one_point":
             spring, damper = num("spring"), num("damper")
             if not ok:
                 return None
-            return AddedMass(name, kind, mass, x, y, spring=spring, damper=damper)
+            return AddedMass(name, kind, mass, x, y, spring=spring, damper=damper, on=on)
         roll, pitch = num("roll_inertia"), num("pitch_inertia")
         mounts_raw = self.array(d, "mount", path)
         mounts: list[Mount] = []
@@ -472,7 +520,55 @@ class _Parser:
         if not ok:
             return None
         return AddedMass(name, kind, mass, x, y, roll_inertia=roll, pitch_inertia=pitch,
-                         mounts=tuple(mounts))
+                         mounts=tuple(mounts), on=on)
+
+    def carriers(self, added: list[AddedMass], count: int) -> None:
+        """Every ``on`` names one other added mass, and nothing carries itself (no cycles)."""
+        if len(added) != count:
+            return
+        names: dict[str, list[int]] = {}
+        for i, am in enumerate(added, start=1):
+            names.setdefault(am.name, []).append(i)
+        for i, am in enumerate(added, start=1):
+            if am.on is None:
+                continue
+            where = f"added_mass[{i}].on"
+            found = names.get(am.on, [])
+            if not found:
+                known = ", ".join(repr(n) for n in names) or "none"
+                self.fail(where, f"must name another added mass (names: {known})", am.on)
+            elif len(found) > 1:
+                self.fail(where, f"the name is not unique: added_mass"
+                          f"{[k for k in found]} are all called {am.on!r}")
+            elif found[0] == i:
+                self.fail(where, "an added mass cannot carry itself", am.on)
+        if self.problems:
+            return
+        carrier = {i: names[am.on][0] for i, am in enumerate(added, start=1) if am.on}
+        for i, c in carrier.items():
+            am, by = added[i - 1], added[c - 1]
+            if by.kind != "one_point":
+                continue
+            if am.kind == "multi_point":
+                self.fail(f"added_mass[{i}].on", f"a multi-point mass needs a carrier that "
+                          f"turns with it (the body or a multi-point mass); {by.name!r} is a "
+                          "one-point mass", am.on)
+                continue
+            for key, value in (("x", am.x), ("y", am.y)):
+                if value not in (None, 0.0):
+                    self.fail(f"added_mass[{i}].{key}", f"must be 0 on the one-point mass "
+                              f"{by.name!r}: it moves as a point, so what it carries hangs at "
+                              "its CG", value)
+        for start in carrier:
+            seen, k = [start], carrier[start]
+            while k in carrier and k not in seen:
+                seen.append(k)
+                k = carrier[k]
+            if k in seen:
+                loop = seen[seen.index(k):] + [k]
+                self.fail(f"added_mass[{start}].on", "the carriers form a cycle: " + " -> ".join(
+                    f"added_mass[{j}] ({added[j - 1].name!r})" for j in loop))
+                return
 
     def mount_layout(self, mounts: list[Mount], path: str, spatial: bool) -> None:
         """Enough mounts, not on one line: every DOF of the mass has stiffness.  O(k)."""

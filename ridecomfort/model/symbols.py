@@ -15,6 +15,9 @@ axle j: spring, damper             ``cr{j}``, ``kr{j}`` (at their own axes)
 axle j: lever ratios               ``i{j}`` (spring), ``ik{j}`` (damper)
 axle j: tire, tire damping         ``cg{j}``, ``kg{j}``
 axle j: unsprung mass              ``mu{j}``
+axle j: anti-roll bar, its lever   ``ka{j}``, ``ia{j}``
+solid axle j: beam mass, inertia   ``mb{j}``, ``Ib{j}``
+solid axle j: spring half track    ``s{j}``
 added mass i                       ``m{i}``, ``Ixa{i}``, ``Iya{i}``, ``eX{i}``, ``eY{i}``
 its spring and damper              ``cc{i}``, ``bc{i}``
 mount k of added mass i            ``dx{i}_{k}``, ``dy{i}_{k}``, ``cc{i}_{k}``, ``bc{i}_{k}``
@@ -23,8 +26,8 @@ gravity                            ``g``
 
 ``j`` is the axle's ``number``.  Values that mean "no element" stay numbers:
 a damping of 0 (no damper), a lever ratio of 1 (no lever), a rigid tire
-(``inf``), a gravity of 0.  A damper lever ratio equal to the spring's is
-the same symbol ``i{j}``.
+(``inf``), a gravity of 0, an anti-roll rate of 0 (no bar).  A damper lever
+ratio equal to the spring's is the same symbol ``i{j}``.
 
 The formal side has its own, the paper's, symbols (``a{j}``, ``c{j}``,
 ``k{j}``: :mod:`ridecomfort.derive.parameters`) and defines them in these.
@@ -85,7 +88,12 @@ def symbolic_vehicle(vehicle: Vehicle) -> tuple[Vehicle, dict[Any, float]]:
             spring=sym(f"cr{j}", a.spring), damper=sym(f"kr{j}", a.damper, keep=(0.0,)),
             lever_ratio=lever, damper_lever_ratio=dlever, tire=sym(f"cg{j}", a.tire),
             tire_damping=sym(f"kg{j}", a.tire_damping, keep=(0.0,)),
-            unsprung_mass=sym(f"mu{j}", a.unsprung_mass)))
+            unsprung_mass=sym(f"mu{j}", a.unsprung_mass),
+            anti_roll=sym(f"ka{j}", a.anti_roll, keep=(0.0,)),
+            anti_roll_lever_ratio=sym(f"ia{j}", a.anti_roll_lever_ratio, keep=(1.0,)),
+            axle_mass=sym(f"mb{j}", a.axle_mass), axle_roll_inertia=sym(f"Ib{j}",
+                                                                       a.axle_roll_inertia),
+            spring_half_track=sym(f"s{j}", a.spring_half_track)))
     added = []
     for i, am in enumerate(vehicle.added_masses, start=1):
         mounts = tuple(

@@ -78,10 +78,22 @@ class Axle:
     tire, tire_damping : float, N/m and N s/m
         c_g and its damping per wheel; ``tire`` is ``inf`` for a rigid tire.
     unsprung_mass : float or None, kg
-        Per wheel; None in the reduced model.
+        Per wheel of an independent axle; None in the reduced model and for a
+        solid axle.
     number : int
         The axle's number in symbol names (``a{number}``, ``c{number}``, ...);
         its position in the list unless the file says otherwise.
+    kind : {"independent", "solid"}
+        Independent wheels (a DOF each), or a solid (beam) axle with bounce
+        and roll (spatial model with unsprung masses only).
+    anti_roll, anti_roll_lever_ratio : float, N m/rad and 1
+        The anti-roll bar's torsional rate as seen at the wheels (0: none)
+        and its lever ratio (spatial model; ignored in the plane model).
+    axle_mass, axle_roll_inertia : float or None, kg and kg m²
+        The beam of a solid axle (None otherwise).
+    spring_half_track : float or None, m
+        A solid axle's springs and dampers at y = ±spring_half_track (its
+        tires at ±half_track); None otherwise.
     """
 
     x: float
@@ -94,6 +106,17 @@ class Axle:
     tire_damping: float
     unsprung_mass: float | None
     number: int
+    kind: str = "independent"
+    anti_roll: float = 0.0
+    anti_roll_lever_ratio: float = 1.0
+    axle_mass: float | None = None
+    axle_roll_inertia: float | None = None
+    spring_half_track: float | None = None
+
+    @property
+    def solid(self) -> bool:
+        """A solid (beam) axle."""
+        return self.kind == "solid"
 
 
 @dataclass(frozen=True)
@@ -130,6 +153,9 @@ class AddedMass:
         Of a multi-point mass (roll None in the plane model).
     mounts : tuple of Mount
         Of a multi-point mass; empty for a one-point mass.
+    on : str or None
+        The name of the added mass that carries it (a seat in a cab); None:
+        the body.  Its ``x``, ``y`` are then measured from the carrier's CG.
     """
 
     name: str
@@ -142,6 +168,7 @@ class AddedMass:
     roll_inertia: float | None = None
     pitch_inertia: float | None = None
     mounts: tuple[Mount, ...] = ()
+    on: str | None = None
 
 
 @dataclass(frozen=True)
@@ -199,13 +226,22 @@ class Vehicle:
         axles = []
         for j, a in enumerate(self.axles, start=1):
             d: dict[str, Any] = {"x": a.x}
+            if a.solid:
+                d["kind"] = "solid"
             if a.half_track is not None:
                 d["half_track"] = a.half_track
+            if a.solid:
+                d["spring_half_track"] = a.spring_half_track
             d.update(spring=a.spring, damper=a.damper, lever_ratio=a.lever_ratio,
                      damper_lever_ratio=a.damper_lever_ratio, tire=a.tire)
             if self.unsprung:
                 d["tire_damping"] = a.tire_damping
-                d["unsprung_mass"] = a.unsprung_mass
+                if a.solid:
+                    d.update(axle_mass=a.axle_mass, axle_roll_inertia=a.axle_roll_inertia)
+                else:
+                    d["unsprung_mass"] = a.unsprung_mass
+            if a.anti_roll:
+                d.update(anti_roll=a.anti_roll, anti_roll_lever_ratio=a.anti_roll_lever_ratio)
             if a.number != j:
                 d["number"] = a.number
             axles.append(d)
@@ -213,6 +249,8 @@ class Vehicle:
         added = []
         for am in self.added_masses:
             d = {"name": am.name, "kind": am.kind, "mass": am.mass}
+            if am.on is not None:
+                d["on"] = am.on
             if am.kind == "multi_point":
                 if am.roll_inertia is not None:
                     d["roll_inertia"] = am.roll_inertia
@@ -260,8 +298,12 @@ class Vehicle:
 
     @property
     def m(self) -> int:
-        """Wheel DOF: one per wheel with unsprung masses, 0 in the reduced model."""
-        return len(self.wheels) if self.unsprung else 0
+        """Wheel-block DOF: one per wheel of an independent axle, two (bounce, roll) per solid
+        axle, with unsprung masses; 0 in the reduced model."""
+        if not self.unsprung:
+            return 0
+        per = 2 if self.spatial else 1
+        return sum(2 if a.solid else per for a in self.axles)
 
     @cached_property
     def wheels(self) -> tuple[Wheel, ...]:
@@ -276,8 +318,14 @@ class Vehicle:
         return tuple(out)
 
     @cached_property
+    def carriers(self) -> tuple[int | None, ...]:
+        """For each added mass, the index of the added mass that carries it (None: the body)."""
+        index = {am.name: i for i, am in enumerate(self.added_masses)}
+        return tuple(None if am.on is None else index[am.on] for am in self.added_masses)
+
+    @cached_property
     def dof(self) -> tuple[str, ...]:
-        """Names of the generalized coordinates in the paper's block order."""
+        """Names of the generalized coordinates in the paper's block order (CONTRACT.md §4)."""
         body = ("z", "roll", "pitch") if self.spatial else ("z", "pitch")
         names = []
         for i, am in enumerate(self.added_masses, start=1):
@@ -285,7 +333,11 @@ class Vehicle:
                 names.append(f"a{i}.{d}")
         names += [f"body.{d}" for d in body]
         if self.unsprung:
-            names += [f"{w.label}.z" for w in self.wheels]
+            for j, a in enumerate(self.axles, start=1):
+                if a.solid:
+                    names += [f"axle{j}.z", f"axle{j}.roll"]
+                else:
+                    names += [f"{w.label}.z" for w in self.wheels if w.axle == j - 1]
         return tuple(names)
 
     @cached_property

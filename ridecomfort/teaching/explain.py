@@ -219,8 +219,14 @@ def symbol_table(vehicle: Vehicle) -> dict:
         put(a.cg, el, "tire", "stiffness")
         put(a.kg, el, "tire damping", "damping")
         put(a.mu, el, "unsprung mass", "inertia")
+        put(a.ks, el, "anti-roll bar", "stiffness", "its rate at the wheels, N m/rad")
+        put(a.s, el, "spring half track of the solid axle", "geometry")
+        put(a.mb, el, "solid axle's beam mass", "inertia")
+        put(a.Ib, el, "solid axle's beam roll inertia", "inertia")
     for i, (a, am) in enumerate(zip(P.added, vehicle.added_masses, strict=True), start=1):
         el = f"added mass {i} ({am.name})"
+        if am.on is not None:
+            el += f" on {am.on}"
         put(a.m, el, "mass", "inertia")
         put(a.Ixa, el, "roll inertia", "inertia")
         put(a.Iya, el, "pitch inertia", "inertia")
@@ -234,6 +240,7 @@ def symbol_table(vehicle: Vehicle) -> dict:
             put(mt.dy, mel, "offset dy", "geometry")
             put(mt.cc, mel, "spring", "stiffness")
             put(mt.bc, mel, "damper", "damping")
+    put(P.g, "gravity", "gravity", "geometry")    # in the load vector F only
     return out
 
 
