@@ -305,3 +305,28 @@ def test_cli_ranges_and_errors(cli):
         assert code == 2 and out == "" and err.count("\n") == 1
     with pytest.raises(InputError, match="--unsprung"):
         walk(unsprung="maybe")
+
+
+def test_one_range_syntax_for_check_and_induction(cli):
+    """``check --axles``, ``induction --axles`` and ``--added`` read ranges with one parser."""
+    import doctest
+
+    import ridecomfort.cli.ranges as ranges
+
+    assert doctest.testmod(ranges).failed == 0
+    for text, want in (("3", (3, 3)), ("2..4", (2, 4)), ("2:4", (2, 4)), (" 2 .. 4 ", (2, 4))):
+        assert ranges.parse_range(text, low=2, high=6, what="--axles") == want
+    for bad in ("2..", "..4", "2-4", "2..4..5", "two", "4..2", "1..3", "2..7", ""):
+        with pytest.raises(InputError, match=r"^--axles: "):
+            ranges.parse_range(bad, low=2, high=6, what="--axles")
+    # the same text, the same steps, whichever separator
+    outs = {cli("induction", "--axles", a, "--added", b, "--brief", "--unsprung", "no")[1]
+            for a, b in (("2..3", "1"), ("2:3", "1:1"), ("2:3", "1..1"))}
+    assert len(outs) == 1 and "6 wheels" in outs.pop()
+    for args in (("--axles", "2:3"), ("--axles", "2..3"), ("--axles", "3")):
+        code, out, err = cli("check", "--family", "2", *args)
+        assert code == 0 and "AGREE" in out, err
+    for command, bad in (("check", "1..3"), ("check", "2-3"), ("induction", "4:2")):
+        code, out, err = cli(command, "--family", "2", "--axles", bad) if command == "check" \
+            else cli(command, "--axles", bad)
+        assert code == 2 and out == "" and err.count("\n") == 1 and "--axles" in err

@@ -7,6 +7,7 @@ import sys
 import time
 
 from .common import add_format_argument, add_vehicle_arguments, formatter, load_vehicle, print_json
+from .ranges import range_type
 
 EPILOG = """\
 examples:
@@ -38,8 +39,9 @@ def register(sub) -> None:
                    help="cross-check N random vehicles (2-4 axles, both models, both added-mass "
                    "kinds, with and without unsprung masses)")
     p.add_argument("--seed", type=int, default=0, help="seed of --family (default 0)")
-    p.add_argument("--axles", default="2:4", metavar="LO:HI",
-                   help="axle counts of --family (default 2:4, i.e. 4 to 8 wheels)")
+    p.add_argument("--axles", type=range_type(low=2, high=12, what="--axles"), default=(2, 4),
+                   metavar="LO..HI", help="axle counts of --family, 2 to 12: N or LO..HI (LO:HI "
+                   "also accepted; default 2..4, i.e. 4 to 8 wheels)")
     p.add_argument("--rtol", type=float, default=None,
                    help="numeric tolerance, scaled per entry by sqrt(d_i d_j) (default 1e-9)")
     add_format_argument(p, ("text", "json"))
@@ -54,19 +56,6 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
-
-
-def _axle_range(text: str) -> tuple[int, int]:
-    from ..exceptions import InputError
-
-    lo, sep, hi = text.partition(":")
-    try:
-        a, b = int(lo), int(hi if sep else lo)
-    except ValueError:
-        raise InputError(f"--axles: expected LO:HI, e.g. 2:4, got {text!r}") from None
-    if not 2 <= a <= b <= 12:
-        raise InputError(f"--axles: need 2 <= LO <= HI <= 12, got {text!r}")
-    return a, b
 
 
 def run(args: argparse.Namespace) -> int:
@@ -150,7 +139,7 @@ def _family(args: argparse.Namespace, rtol: float) -> int:
     from ..derive.crosscheck import crosscheck
     from ..derive.family import random_vehicles
 
-    axles = _axle_range(args.axles)
+    axles = args.axles
     rows: dict[tuple[str, str, int], list] = {}
     failures = []
     tty = sys.stderr.isatty()

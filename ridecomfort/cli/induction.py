@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from .common import add_format_argument, formatter
+from .ranges import range_type
 
 EPILOG = """\
 examples:
@@ -31,26 +32,6 @@ condition is not met), 1 a claim fails, 2 bad input.
 """
 
 
-def _range(lo_limit: int, hi_limit: int, what: str):
-    def parse(text: str) -> tuple[int, int]:
-        for sep in ("..", ":"):
-            if sep in text:
-                lo, _, hi = text.partition(sep)
-                break
-        else:
-            lo = hi = text
-        try:
-            a, b = int(lo), int(hi)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected N or LO..HI (e.g. {lo_limit}.."
-                                             f"{hi_limit}), got {text!r}") from None
-        if not lo_limit <= a <= b <= hi_limit:
-            raise argparse.ArgumentTypeError(f"need {lo_limit} <= LO <= HI <= {hi_limit} "
-                                             f"{what}, got {text!r}")
-        return a, b
-    return parse
-
-
 def register(sub) -> None:
     p = sub.add_parser(
         "induction", help="walk 4 -> 6 -> 8 wheels and 0 -> 1 -> 2 added masses, check the "
@@ -64,10 +45,12 @@ def register(sub) -> None:
         "increment from one more axle or added mass equals a closed form in that element's "
         "symbols alone, for the derived and for the assembled matrices.",
         epilog=EPILOG, formatter_class=formatter())
-    p.add_argument("--axles", type=_range(2, 6, "axles"), default=(2, 4), metavar="LO..HI",
-                   help="axle counts to walk (default 2..4: 4 to 8 wheels)")
-    p.add_argument("--added", type=_range(0, 4, "added masses"), default=(0, 2),
-                   metavar="LO..HI", help="numbers of added masses to walk (default 0..2)")
+    p.add_argument("--axles", type=range_type(low=2, high=6, what="--axles"), default=(2, 4),
+                   metavar="LO..HI", help="axle counts to walk, 2 to 6: N or LO..HI (LO:HI "
+                   "also accepted; default 2..4: 4 to 8 wheels)")
+    p.add_argument("--added", type=range_type(low=0, high=4, what="--added"), default=(0, 2),
+                   metavar="LO..HI", help="numbers of added masses to walk, 0 to 4: N or LO..HI "
+                   "(default 0..2)")
     p.add_argument("--kind", choices=("one_point", "multi_point"), default="one_point",
                    help="kind of every added mass (default one_point, as in the paper)")
     p.add_argument("--unsprung", choices=("yes", "no", "both"), default="both",
