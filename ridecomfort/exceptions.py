@@ -13,6 +13,7 @@ __all__ = [
     "VehicleSpecError",
     "InputError",
     "FormulaError",
+    "UnknownNameError",
     "ComputationError",
     "RideComfortWarning",
     "LiftOffWarning",
@@ -47,6 +48,16 @@ class InputError(RideComfortError, ValueError):
 
 class FormulaError(InputError):
     """A formula string that the restricted grammar does not accept."""
+
+
+class UnknownNameError(InputError, KeyError):
+    """A name that is not there: a submatrix that is zero for this vehicle, a matrix not given.
+
+    Also a :class:`KeyError`, as a failed lookup by name is; its message is
+    the package's ``where: rule, got value`` (not quoted, as a plain KeyError's is).
+    """
+
+    __str__ = Exception.__str__
 
 
 class ComputationError(RideComfortError, RuntimeError):

@@ -158,7 +158,7 @@ def test_text_lines_fit_and_only_filter(truck):
     assert "[c32] 8 x 3" in text and "[c22]" not in text.split("Symbols")[1]
     # [c32] shown on its own is printed in full, not as the transpose of [c23]
     assert "-a3*c3" in text and "= [c23]" not in text
-    with pytest.raises(InputError, match="--block"):
+    with pytest.raises(InputError, match=r"^only: "):
         explain(load_example("car"), only=["x22"])
 
 
@@ -236,3 +236,51 @@ def test_cli_errors_are_one_line(cli, tmp_path):
     assert code == 2 and "either FILE or --example" in err
     code, _, err = cli("explain", str(f))
     assert code == 2 and "body" in err and "Traceback" not in err
+
+
+# -- the symbol table is the parameter table's -------------------------------------------
+
+
+def test_roles_are_where_the_symbols_stand_in_the_parameter_table():
+    """Element and quantity come from the record and the field, not from the symbol's name."""
+    from ridecomfort.teaching.elements import QUANTITIES
+
+    v = load_example("truck-8-wheel")
+    P = parameters(v, symbolic=True)
+    table = symbol_table(v)
+    seen = set()
+    for j, (a, ax) in enumerate(zip(P.axles, v.axles, strict=True)):
+        for q in QUANTITIES["axle"]:
+            value = getattr(a, q.field)
+            for s in getattr(value, "free_symbols", ()):
+                assert (table[s].owner, table[s].quantity, table[s].kind) == \
+                    (("axle", ax.number), q.field, q.kind), (j, q.field)
+                seen.add(s)
+    for i, am in enumerate(P.added, start=1):
+        for mt in am.mounts:
+            for q in QUANTITIES["mount"]:
+                for s in getattr(getattr(mt, q.field), "free_symbols", ()):
+                    assert table[s].owner == ("mass", i) and table[s].quantity == q.field
+                    seen.add(s)
+    assert len(seen) > 40
+    # the damper beside each spring, as the formal side pairs them (B in the manner of C)
+    c3 = table[S("c3")]
+    assert c3.damper == S("k3") and table[S("cg3")].damper == S("kg3")
+    assert table[S("cc2_3")].damper == S("bc2_3")
+
+
+def test_the_papers_way_of_writing_each_symbol():
+    """The table's names are the paper's, as io.formats writes bare symbols."""
+    for name in example_names():
+        for s, role in symbol_table(load_example(name)).items():
+            assert role.name.latex == latex_name(s), (name, s)
+
+
+def test_a_zero_submatrix_is_an_unknown_name():
+    from ridecomfort.exceptions import UnknownNameError
+
+    ex = explain(load_example("paper-4-wheel"))
+    with pytest.raises(UnknownNameError, match=r"^submatrix: 'c33' is zero or empty"):
+        ex.submatrix("c33")
+    with pytest.raises(InputError, match=r"^method: expected 'formal' or 'lagrange'"):
+        explain(load_example("car"), method="energy")

@@ -16,6 +16,7 @@ from ridecomfort.teaching.induction import (
     axle_order,
     closed_form_increment,
     coordinate_keys,
+    element_symbols,
     generic_vehicle,
     walk,
 )
@@ -303,7 +304,7 @@ def test_cli_ranges_and_errors(cli):
                 ("--kind", "rigid")):
         code, out, err = cli("induction", *bad)
         assert code == 2 and out == "" and err.count("\n") == 1
-    with pytest.raises(InputError, match="--unsprung"):
+    with pytest.raises(InputError, match=r"^unsprung: "):
         walk(unsprung="maybe")
 
 
@@ -330,3 +331,70 @@ def test_one_range_syntax_for_check_and_induction(cli):
         code, out, err = cli(command, "--family", "2", "--axles", bad) if command == "check" \
             else cli(command, "--axles", bad)
         assert code == 2 and out == "" and err.count("\n") == 1 and "--axles" in err
+
+
+# -- the closed form is the formal side's own rule ----------------------------------------
+
+
+def test_the_closed_form_follows_the_block_rules(monkeypatch):
+    """A wrong rule for axle 3's own members moves the closed form with it: it is read off the
+    assembly, not written a third time, and the derived increment then disagrees with it."""
+    def wrong(vehicle, system, mats):
+        if any(a.number == 3 for a in vehicle.axles):
+            _symmetric(mats, system, "body.z", "body.roll", S("c3") * S("b3"))
+    monkeypatch.setattr(ridecomfort.derive.assembly, "assemble",
+                        _planted(ridecomfort.derive.assembly.assemble, wrong))
+    v = generic_vehicle(3, 0)
+    cf = closed_form_increment(v, "axle", 3)
+    z, roll = v.dof.index("body.z"), v.dof.index("body.roll")
+    assert cf["C"][z, roll] == S("b3") * S("c3")      # the planted member is the rule's now
+    r = walk(axles=(2, 3), added=(0, 0), unsprung="yes")
+    claim = next(c for c in r.steps[1].claims if c.id == "increment")
+    assert claim.status == "FAIL"
+    assert "derived ΔC - closed form: [body.z, body.roll] = -b3*c3" in claim.evidence
+    assert "formal" not in claim.evidence.replace("closed form", "")  # assembled = closed form
+
+
+def test_the_closed_form_must_be_in_the_elements_symbols(monkeypatch):
+    """A member of axle 3 at a lever of axle 1 is not a closed form in axle 3's symbols."""
+    def foreign(vehicle, system, mats):
+        if any(a.number == 3 for a in vehicle.axles):
+            _symmetric(mats, system, "body.z", "body.pitch", S("c3") * S("a1"))
+    monkeypatch.setattr(ridecomfort.derive.assembly, "assemble",
+                        _planted(ridecomfort.derive.assembly.assemble, foreign))
+    r = walk(axles=(2, 3), added=(0, 0), unsprung="yes")
+    claim = next(c for c in r.steps[1].claims if c.id == "increment")
+    assert claim.status == "FAIL"
+    assert claim.evidence.startswith("the closed form of axle 3 uses a1, not its own symbols")
+
+
+def test_element_symbols_come_from_the_parameter_table():
+    from ridecomfort.derive.parameters import parameters
+
+    v = generic_vehicle(3, 2, kind="multi_point")
+    P = parameters(v, symbolic=True)
+    axle3 = P.axles[[a.number for a in v.axles].index(3)]
+    fields = (axle3.x, axle3.b, axle3.c, axle3.k, axle3.cg, axle3.kg, axle3.mu)
+    assert element_symbols(v, "axle", 3) == frozenset().union(*(f.free_symbols for f in fields))
+    unit = P.added[1]
+    want = {unit.m, unit.Ixa, unit.Iya, unit.eX, unit.eY}
+    want |= {x for mt in unit.mounts for x in (mt.dx, mt.dy, mt.cc, mt.bc)}
+    assert element_symbols(v, "mass", 2) == frozenset(want) and len(want) == 21
+    for kind, index, match in (("wheel", 1, r"^kind: expected 'axle' or 'mass'"),
+                               ("axle", 4, r"^index: expected one of 1, 3, 2 \(the axle"),
+                               ("mass", 0, r"^index: ")):
+        with pytest.raises(InputError, match=match):
+            closed_form_increment(v, kind, index)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"axles": 3}, r"^axles: need 2 <= lo <= hi <= 6 \(a pair of whole numbers\), got 3"),
+    ({"axles": (3, 2)}, r"^axles: need"),
+    ({"added": (0, 1.5)}, r"^added: need 0 <= lo <= hi <= 4"),
+    ({"added": (True, 1)}, r"^added: "),
+    ({"kind": "rigid"}, r"^kind: expected 'one_point' or 'multi_point', got 'rigid'"),
+    ({"model": None}, r"^model: expected 'spatial' or 'plane', got None"),
+])
+def test_walk_names_its_parameters(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        walk(**kwargs)

@@ -33,14 +33,26 @@ def register(sub) -> None:
         "section 6 with every member traced to the element it comes from.",
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
-    p.add_argument("--block", action="append", default=[], metavar="NAME",
-                   help="show only this submatrix (c22, m11, b32, ...); repeatable")
+    p.add_argument("--block", action="append", default=[], metavar="NAME", type=_block,
+                   help="show only this submatrix (c22, m11, b32, ...: [mbc][123][123]); "
+                   "repeatable")
     p.add_argument("--method", choices=("formal", "lagrange"), default="formal",
                    help="whose matrices: the block assembly (default) or the energy derivation")
     add_format_argument(p, ("text", "markdown", "latex", "html"))
     p.add_argument("-o", "--output", metavar="FILE",
                    help="write the output to FILE instead of standard output")
     p.set_defaults(run=run)
+
+
+def _block(text: str) -> str:
+    """A submatrix name of the paper, any case: ``C22`` -> ``c22``."""
+    from ..teaching.explain import BLOCK_NAMES
+
+    name = text.strip().lower()
+    if name not in BLOCK_NAMES:
+        raise argparse.ArgumentTypeError(f"expected a submatrix name like c22, m11 or b32, got "
+                                         f"{text!r}")
+    return name
 
 
 def run(args: argparse.Namespace) -> int:

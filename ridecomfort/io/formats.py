@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import html
 import re
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -174,18 +175,23 @@ def latex_name(symbol: Any) -> str:
     return name
 
 
-def latex_expr(value: Any) -> str:
-    """LaTeX of an entry, with the symbols written as in the paper."""
+def latex_expr(value: Any, names: Mapping[Any, str] | None = None) -> str:
+    """LaTeX of an entry, with the symbols written as in the paper.
+
+    `names` maps symbols to their LaTeX (a caller that knows them, e.g. from the
+    parameter table); a symbol it does not name is written by :func:`latex_name`.
+    """
     import sympy
 
     if not isinstance(value, sympy.Basic):
         value = sympy.sympify(value)
-    names = {s: latex_name(s) for s in value.free_symbols}
-    return sympy.latex(value, symbol_names=names)
+    given = names or {}
+    tex = {s: given.get(s) or latex_name(s) for s in value.free_symbols}
+    return sympy.latex(value, symbol_names=tex)
 
 
-def latex_bmatrix(mat) -> str:
-    rows = [" & ".join(latex_expr(mat[i, j]) for j in range(mat.shape[1]))
+def latex_bmatrix(mat, names: Mapping[Any, str] | None = None) -> str:
+    rows = [" & ".join(latex_expr(mat[i, j], names) for j in range(mat.shape[1]))
             for i in range(mat.shape[0])]
     return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
 
@@ -198,7 +204,7 @@ def latex_text(text: str) -> str:
     return out
 
 
-def html_entry(value: Any) -> str:
+def html_entry(value: Any, names: Mapping[Any, str] | None = None) -> str:
     import numpy as np
 
     if isinstance(value, int | float | np.floating | np.integer):
@@ -206,11 +212,15 @@ def html_entry(value: Any) -> str:
         return "0" if v == 0 else f"{v:.6g}"
     if value == 0:
         return "0"
-    return f"\\({html.escape(latex_expr(value))}\\)"
+    return f"\\({html.escape(latex_expr(value, names))}\\)"
 
 
-def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=()) -> str:
-    """An HTML table; a rule left of each column in `col_breaks`, above each row in `row_breaks`."""
+def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=(),
+                names: Mapping[Any, str] | None = None) -> str:
+    """An HTML table; a rule left of each column in `col_breaks`, above each row in `row_breaks`.
+
+    `names`: the symbols' LaTeX, as for :func:`latex_expr`.
+    """
     esc = html.escape
 
     def style(i: int | None, j: int | None) -> str:
@@ -224,7 +234,7 @@ def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=()) -> str:
     out = ["<table>", "<tr><th></th>" + "".join(
         f"<th{style(None, j)}>{esc(c)}</th>" for j, c in enumerate(cols)) + "</tr>"]
     for i, r in enumerate(rows):
-        cells = "".join(f"<td{style(i, j)}>{html_entry(mat[i, j])}</td>"
+        cells = "".join(f"<td{style(i, j)}>{html_entry(mat[i, j], names)}</td>"
                         for j in range(len(cols)))
         out.append(f"<tr><th{style(i, None)}>{esc(r)}</th>{cells}</tr>")
     out.append("</table>")

@@ -1,0 +1,359 @@
+"""A vehicle's elements as the teaching layer shows them: their symbols and their coordinates.
+
+The paper's symbols are defined once, by the formal side's parameter table
+(:func:`ridecomfort.derive.parameters.parameters`, symbolic: each symbol's
+value, its definition in the description's symbols, its source).  This
+module reads that table by its *structure* and never by the symbols' names:
+the table is a body record, one record per axle, one per added mass and one
+per mount, and a symbol's element and quantity are the record and the field
+it stands in.  What the teaching output says about each quantity (its role,
+whether it is a rate that names an element, how the paper writes it, which
+damper acts beside a spring) is data, :data:`QUANTITIES`: a quantity the
+formal side gains (issue 14: an anti-roll bar's rate on an axle, a solid
+axle's mass) is one more row there, and every output (explain, induction,
+the HTML pages) traces its members.
+
+Provenance.  Each energy term of CONTRACT.md section 5 belongs to one element
+(a suspension spring, a tire, a seat spring, a mount, a mass), so every term
+of an expanded matrix entry holds exactly one *rate* symbol (a stiffness, a
+damping or an inertia) and any number of *geometry* symbols (positions, half
+tracks, offsets).  The rate names the element: ``cc2*eY2`` comes from the
+spring ``cc2`` of added mass 2, at the lever ``eY2`` (:func:`attribute`).
+
+Coordinates.  :func:`coordinates` walks the vehicle's elements in the
+paper's block order (CONTRACT.md section 4: added masses, body, wheels) and
+gives each DOF its element key (``("a", i, "z")``, ``("body", "roll")``,
+``("w", number, side)``), so steps of the induction match rows by element,
+not by position or by parsing DOF names.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from ..model.vehicle import Vehicle
+
+__all__ = [
+    "STIFFNESS", "DAMPING", "INERTIA", "GEOMETRY", "RATE_KINDS",
+    "Quantity", "QUANTITIES", "SymbolName", "SymbolRole", "Term", "Coordinate",
+    "symbol_table", "attribute", "terms", "coordinates", "input_keys", "owner_label", "OWNER_WORDS",
+    "damper_for_spring", "symbol_names",
+]
+
+STIFFNESS, DAMPING, INERTIA, GEOMETRY = "stiffness", "damping", "inertia", "geometry"
+#: Kinds of symbol: a rate names the element a term comes from.
+RATE_KINDS = (STIFFNESS, DAMPING, INERTIA)
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """One field of a record of the parameter table, as the teaching output describes it.
+
+    Attributes
+    ----------
+    field : str
+        The record's attribute (:class:`~ridecomfort.derive.parameters.AxleParameters`
+        ``.cg``, ...).  A field the record does not have is skipped, so rows can
+        precede the formal side's fields.
+    role : str
+        ``"tire"``; ``{value}`` is replaced by the record's value (``"position x = -a2"``).
+    kind : {"stiffness", "damping", "inertia", "geometry"}
+    base, sub : str
+        How the paper writes the symbol: ``c`` with subscript ``g{index}`` is c_g2;
+        ``{index}`` is the record's index (``"2"``, a mount ``"2,3"``).
+    damper : str or None
+        For a stiffness: the field of the damper acting beside it, so that B is C
+        with the dampers in place of the springs (the paper, end of section 2);
+        None when nothing damps it (its place in B is 0).
+    note, reduced_note : str
+        A remark in the symbol list, with unsprung masses and in the reduced model.
+    """
+
+    field: str
+    role: str
+    kind: str
+    base: str
+    sub: str = ""
+    damper: str | None = None
+    note: str = ""
+    reduced_note: str | None = None
+
+
+def _q(*args: Any, **kw: Any) -> Quantity:
+    return Quantity(*args, **kw)
+
+
+#: The quantities of each kind of record of the parameter table, in the order shown.
+QUANTITIES: dict[str, tuple[Quantity, ...]] = {
+    "body": (
+        _q("M", "mass", INERTIA, "M"),
+        _q("Ix", "roll inertia", INERTIA, "I", "x"),
+        _q("Iy", "pitch inertia", INERTIA, "I", "y"),
+    ),
+    "axle": (
+        _q("x", "position x = {value}", GEOMETRY, "a", "{index}"),
+        _q("b", "half track", GEOMETRY, "b", "{index}"),
+        _q("c", "suspension spring", STIFFNESS, "c", "{index}", damper="k", note="wheel rate",
+           reduced_note="c_Σ of eq. (1): wheel rate in series with the tire"),
+        _q("k", "damper", DAMPING, "k", "{index}"),
+        _q("cg", "tire", STIFFNESS, "c", "g{index}", damper="kg"),
+        _q("kg", "tire damping", DAMPING, "k", "g{index}"),
+        _q("mu", "unsprung mass", INERTIA, "m", "u{index}"),
+    ),
+    "mass": (
+        _q("m", "mass", INERTIA, "m", "{index}"),
+        _q("Ixa", "roll inertia", INERTIA, "I", "xa{index}"),
+        _q("Iya", "pitch inertia", INERTIA, "I", "ya{index}"),
+        _q("eX", "position eX", GEOMETRY, "e", "X{index}"),
+        _q("eY", "position eY", GEOMETRY, "e", "Y{index}"),
+        _q("cc", "spring", STIFFNESS, "cc", "{index}", damper="bc"),
+        _q("bc", "damper", DAMPING, "bc", "{index}"),
+    ),
+    "mount": (
+        _q("dx", "offset dx", GEOMETRY, "dx", "{index}"),
+        _q("dy", "offset dy", GEOMETRY, "dy", "{index}"),
+        _q("cc", "spring", STIFFNESS, "cc", "{index}", damper="bc"),
+        _q("bc", "damper", DAMPING, "bc", "{index}"),
+    ),
+}
+
+
+@dataclass(frozen=True)
+class SymbolName:
+    """How the paper writes a symbol: a base and a subscript (``c``, ``g2`` for c_g2)."""
+
+    base: str
+    sub: str = ""
+
+    @property
+    def latex(self) -> str:
+        """``c_{g2}``; ``M`` without a subscript."""
+        return f"{self.base}_{{{self.sub}}}" if self.sub else self.base
+
+    def __str__(self) -> str:
+        return self.latex
+
+
+@dataclass(frozen=True)
+class SymbolRole:
+    """What one symbol of CONTRACT.md section 6 stands for in a vehicle.
+
+    Attributes
+    ----------
+    symbol : sympy.Symbol
+    element : str
+        ``"body"``, ``"axle 3"``, ``"added mass 1 (driver seat)"``,
+        ``"mount 2 of added mass 2 (power unit)"``.
+    role : str
+        ``"suspension spring"``, ``"tire"``, ``"spring"``, ``"position eY"``, ...
+    kind : {"stiffness", "damping", "inertia", "geometry"}
+    note : str
+        A remark shown in the symbol list (the reduced model's c_Σ).
+    quantity : str
+        The field of the parameter table it stands in (``"cg"``).
+    owner : tuple
+        The element it belongs to, as a step of the induction adds it:
+        ``("body", 0)``, ``("axle", number)``, ``("mass", i)`` (a mount's symbols
+        belong to its mass).
+    name : SymbolName or None
+        How the paper writes it.
+    damper : sympy expression or None
+        For a stiffness, the damper acting beside it (0 when there is none).
+    """
+
+    symbol: Any
+    element: str
+    role: str
+    kind: str
+    note: str = ""
+    quantity: str = ""
+    owner: tuple = ()
+    name: SymbolName | None = None
+    damper: Any = None
+
+    @property
+    def source(self) -> str:
+        """``"spring cc1 of added mass 1 (driver seat)"``."""
+        return f"{self.role} {self.symbol} of {self.element}"
+
+
+def _records(P: Any, vehicle: Vehicle) -> Iterator[tuple[str, Any, str, tuple, str]]:
+    """(kind, record, element, owner, index) of each record of the parameter table, in order."""
+    yield "body", P, "body", ("body", 0), ""
+    for a, ax in zip(P.axles, vehicle.axles, strict=True):
+        yield "axle", a, f"axle {ax.number}", ("axle", ax.number), str(ax.number)
+    for i, (a, am) in enumerate(zip(P.added, vehicle.added_masses, strict=True), start=1):
+        element = f"added mass {i} ({am.name})"
+        yield "mass", a, element, ("mass", i), str(i)
+        for k, mt in enumerate(a.mounts, start=1):
+            yield "mount", mt, f"mount {k} of {element}", ("mass", i), f"{i},{k}"
+
+
+def symbol_table(vehicle: Vehicle) -> dict:
+    """Every symbol of the vehicle (CONTRACT.md section 6) with its element and role.
+
+    Read from :func:`ridecomfort.derive.parameters.parameters` (symbolic), record
+    by record, with :data:`QUANTITIES` saying what each field is.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    dict of sympy.Symbol to SymbolRole
+        In the order body, axles as listed, added masses (each followed by its mounts).
+
+    Examples
+    --------
+    >>> from ridecomfort.examples import load_example
+    >>> table = symbol_table(load_example("paper-4-wheel"))
+    >>> [(str(s), r.element, r.role) for s, r in table.items()][3:5]
+    [('a1', 'axle 1', 'position x = a1'), ('b1', 'axle 1', 'half track')]
+    """
+    from ..derive.parameters import parameters
+
+    P = parameters(vehicle, symbolic=True)
+    out: dict = {}
+    for kind, record, element, owner, index in _records(P, vehicle):
+        for q in QUANTITIES[kind]:
+            value = getattr(record, q.field, None)
+            if value is None or value == 0:
+                continue
+            note = q.reduced_note if (q.reduced_note is not None and not P.unsprung) else q.note
+            damper = None
+            if q.kind == STIFFNESS:
+                damper = getattr(record, q.damper, 0) if q.damper else 0
+                damper = 0 if damper is None else damper
+            name = SymbolName(q.base, q.sub.format(index=index))
+            for s in value.free_symbols:
+                out[s] = SymbolRole(s, element, q.role.format(value=value), q.kind, note,
+                                    q.field, owner, name, damper)
+    return out
+
+
+def symbol_names(table: Mapping) -> dict:
+    """Symbol -> LaTeX as the paper writes it, from a :func:`symbol_table`."""
+    return {s: r.name.latex for s, r in table.items() if r.name is not None}
+
+
+def damper_for_spring(table: Mapping) -> dict:
+    """Each stiffness symbol -> the damper beside it (0 where none): C -> B, Kh -> Bh."""
+    return {s: r.damper for s, r in table.items() if r.kind == STIFFNESS}
+
+
+#: An owner key in words (the element, without its name).
+OWNER_WORDS = {"body": "the body", "axle": "axle {index}", "mass": "added mass {index}"}
+
+
+def owner_label(owner: tuple) -> str:
+    """``"axle 3"``, ``"added mass 2"``: an owner key of :class:`SymbolRole` in words."""
+    kind, index = owner
+    return OWNER_WORDS.get(kind, kind + " {index}").format(index=index)
+
+
+# -- tracing a term to its element ----------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Term:
+    """One term of an expanded matrix entry and the element it comes from.
+
+    ``rate`` is None when the term holds no rate symbol or more than one (it
+    cannot be traced to a single element; never the case for a valid model).
+    """
+
+    value: Any
+    rate: SymbolRole | None
+    geometry: tuple[SymbolRole, ...]
+
+    @property
+    def source(self) -> str:
+        return self.rate.source if self.rate is not None else "no single element"
+
+
+def attribute(term: Any, table: Mapping) -> Term:
+    """The element a single term (a product) comes from.
+
+    Parameters
+    ----------
+    term : sympy expression
+        One term of an expanded entry, e.g. ``cc2*eY2``.
+    table : dict
+        From :func:`symbol_table`.
+    """
+    roles = [table[s] for s in sorted(term.free_symbols, key=str) if s in table]
+    rates = [r for r in roles if r.kind in RATE_KINDS]
+    geometry = tuple(r for r in roles if r.kind == GEOMETRY)
+    return Term(term, rates[0] if len(rates) == 1 else None, geometry)
+
+
+def terms(value: Any, table: Mapping) -> tuple[Term, ...]:
+    """The terms of an entry, expanded, each traced to its element (none for 0)."""
+    import sympy
+
+    expanded = sympy.expand(value)
+    if expanded == 0:
+        return ()
+    return tuple(attribute(t, table) for t in sympy.Add.make_args(expanded))
+
+
+# -- the coordinates, element by element --------------------------------------------------
+
+
+def _ordinal(k: int) -> str:
+    suffix = "th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th")
+    return f"{k}{suffix}"
+
+
+@dataclass(frozen=True)
+class Coordinate:
+    """One generalized coordinate: 0-based index, DOF name, paper block, what it is.
+
+    ``key`` names it by element: ``("a", i, "z")`` for added mass i,
+    ``("body", "roll")``, ``("w", number, side)`` for the wheel of the axle
+    with that ``number``.
+    """
+
+    index: int
+    name: str
+    block: int
+    source: str
+    key: tuple = ()
+
+
+_MOTION = {"z": "bounce", "roll": "roll", "pitch": "pitch"}
+
+
+def coordinates(vehicle: Vehicle) -> tuple[Coordinate, ...]:
+    """The vehicle's DOF in the paper's block order, each with its element (CONTRACT.md §4).
+
+    Examples
+    --------
+    >>> from ridecomfort.examples import load_example
+    >>> [c.key for c in coordinates(load_example("half-car"))][:3]
+    [('a', 1, 'z'), ('body', 'z'), ('body', 'pitch')]
+    """
+    body = ("z", "roll", "pitch") if vehicle.spatial else ("z", "pitch")
+    places: list[tuple[int, str, tuple]] = []
+    for i, am in enumerate(vehicle.added_masses, start=1):
+        kind = "one-point" if am.kind == "one_point" else \
+            f"multi-point on {len(am.mounts)} mounts"
+        for d in ("z",) if am.kind == "one_point" else body:
+            places.append((1, f"added mass {i} ({am.name}), {kind}: {_MOTION[d]}", ("a", i, d)))
+    places += [(2, f"main body: {_MOTION[d]}", ("body", d)) for d in body]
+    if vehicle.unsprung:
+        for w in vehicle.wheels:
+            ax = vehicle.axles[w.axle]
+            side = {"L": "left", "R": "right", "": "the"}[w.side]
+            places.append((3, f"axle {ax.number} (listed {_ordinal(w.axle + 1)}), {side} wheel: "
+                              "bounce", ("w", ax.number, w.side)))
+    return tuple(Coordinate(k, name, block, source, key) for k, (name, (block, source, key))
+                 in enumerate(zip(vehicle.dof, places, strict=True)))
+
+
+def input_keys(vehicle: Vehicle) -> tuple[tuple, ...]:
+    """The road inputs by element: ``("h", number, side)``, one per wheel, in order."""
+    return tuple(("h", vehicle.axles[w.axle].number, w.side) for w in vehicle.wheels)
