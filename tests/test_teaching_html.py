@@ -217,12 +217,24 @@ def assert_offline(text: str, page: Page) -> None:
 
 
 def test_docstring_examples():
+    """The examples of the html package's modules, and of the teaching layer's others."""
     import doctest
+    import importlib
+    import pkgutil
 
-    import ridecomfort.teaching.html as module
+    import ridecomfort.teaching as teaching
+    import ridecomfort.teaching.html as package
 
-    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted >= 4 and result.failed == 0
+    attempted: dict[str, int] = {}
+    failed = 0
+    for pkg in (package, teaching):
+        for info in pkgutil.iter_modules(pkg.__path__):
+            module = importlib.import_module(f"{pkg.__name__}.{info.name}")
+            result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+            attempted[pkg.__name__] = attempted.get(pkg.__name__, 0) + result.attempted
+            failed += result.failed
+    assert failed == 0
+    assert attempted[package.__name__] >= 4 and attempted[teaching.__name__] >= 12
 
 
 # -- formulas ---------------------------------------------------------------------------------

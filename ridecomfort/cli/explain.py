@@ -70,10 +70,19 @@ def run(args: argparse.Namespace) -> int:
         text = ex.to_latex()
     else:
         text = ex.to_text()
-    if args.output:
-        from ..teaching.html import save
-
-        save(text, args.output)
-    else:
-        sys.stdout.write(text)
+    emit(text, args.output)
     return 0
+
+
+def emit(text: str, output: str | None) -> None:
+    """Write `text` to standard output, or to the file of ``-o/--output``."""
+    if not output:
+        sys.stdout.write(text)
+        return
+    from ..exceptions import InputError
+    from ..teaching.html import save
+
+    try:
+        save(text, output)
+    except InputError as exc:  # the library names its parameter, the command line its option
+        raise InputError(f"-o/--output: {str(exc).partition(': ')[2]}") from None

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import sys
 
 from .common import add_format_argument, formatter
+from .explain import emit
 from .ranges import range_type
 
 EPILOG = """\
@@ -84,10 +84,5 @@ def run(args: argparse.Namespace) -> int:
         text = report.to_latex()
     else:
         text = report.to_text(brief=args.brief)
-    if args.output:
-        from ..teaching.html import save
-
-        save(text, args.output)
-    else:
-        sys.stdout.write(text)
+    emit(text, args.output)
     return 0 if report.ok else 1
