@@ -398,3 +398,18 @@ def test_element_symbols_come_from_the_parameter_table():
 def test_walk_names_its_parameters(kwargs, match):
     with pytest.raises(InputError, match=match):
         walk(**kwargs)
+
+
+def test_claims_and_embeddings_refuse_what_they_do_not_know():
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.teaching.claims import ClaimResult
+    from ridecomfort.teaching.sequence import embed
+
+    with pytest.raises(InputError, match=r"^id: expected one of sizes, "):
+        ClaimResult("c44_diagonal", "PASS", "")
+    with pytest.raises(InputError, match=r"^status: expected one of PASS, FAIL, COND, N/A"):
+        ClaimResult("sizes", "OK", "")
+    big, small = generic_vehicle(3, 1), generic_vehicle(2, 1)
+    with pytest.raises(InputError, match=r"^old_keys: every coordinate of the old system"):
+        embed(assemble(big, symbolic=True), coordinate_keys(big),
+              assemble(small, symbolic=True), coordinate_keys(small))

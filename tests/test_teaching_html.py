@@ -545,6 +545,31 @@ def test_explain_page_names_a_differing_entry(explained):
     assert formal_text in row.text and "✗ FAIL" in page.by_id["crosscheck"].text
 
 
+def test_explain_page_refuses_another_vehicles_report(explained):
+    """A report on other matrices is bad input with the parameter's name, not a ValueError."""
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.derive.energy import derive_system
+    from ridecomfort.exceptions import InputError
+
+    truck = load_example("truck-8-wheel")
+    formal = assemble(truck)
+    C = formal.C.copy()
+    C[0, 15] += 1.0
+    report = compare(replace(formal, C=C), derive_system(truck))
+    with pytest.raises(InputError, match=r"^crosscheck: expected reports on this vehicle"):
+        explain_page(explained["half-car"], crosscheck=report)
+
+
+def test_page_formulas_use_the_parameter_tables_names():
+    """The pages name symbols from the table: a name the bare symbol would not get shows."""
+    from ridecomfort.teaching.elements import SymbolName
+    from ridecomfort.teaching.html import Formulas
+
+    fm = Formulas({sympy.Symbol("c1"): SymbolName("k", "s1")})
+    assert fm(2 * c1 * a1) == f"2{NNB}{v('a', '1')}{NNB}{v('k', 's1')}"
+    assert formula_html(2 * c1 * a1) == f"2{NNB}{v('a', '1')}{NNB}{v('c', '1')}"
+
+
 def test_explain_page_only_some_blocks():
     ex = explain(load_example("paper-4-wheel"), only=("c12", "c22"))
     page = check_explain_page(ex, explain_page(ex))

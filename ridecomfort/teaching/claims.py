@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..exceptions import InputError
 from ..model.system import MATRIX_NAMES, LinearSystem
 from ..model.vehicle import Vehicle
 from .elements import damper_for_spring, owner_label, symbol_table
@@ -85,6 +86,13 @@ class ClaimResult:
     status: str
     evidence: str
     condition: str = ""
+
+    def __post_init__(self) -> None:
+        if self.id not in CLAIMS:
+            raise InputError(f"id: expected one of {', '.join(CLAIMS)}, got {self.id!r}")
+        if self.status not in STATUSES:
+            raise InputError(f"status: expected one of {', '.join(STATUSES)}, got "
+                             f"{self.status!r}")
 
     @property
     def statement(self) -> str:

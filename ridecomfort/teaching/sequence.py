@@ -237,6 +237,11 @@ def embed(old: LinearSystem, old_keys: tuple, new: LinearSystem, new_keys: tuple
     old_keys, new_keys : (tuple, tuple)
         Their :func:`coordinate_keys`; every old key is a new one.
 
+    Raises
+    ------
+    InputError
+        An old coordinate or input that the new system does not have.
+
     Returns
     -------
     dict of str to sympy.Matrix
@@ -244,8 +249,14 @@ def embed(old: LinearSystem, old_keys: tuple, new: LinearSystem, new_keys: tuple
     """
     import sympy
 
-    rows = [new_keys[0].index(k) for k in old_keys[0]]
-    cols = [new_keys[1].index(k) for k in old_keys[1]]
+    at = {k: i for i, k in enumerate(new_keys[0])}
+    at_input = {k: i for i, k in enumerate(new_keys[1])}
+    lost = [k for k in old_keys[0] if k not in at] + [k for k in old_keys[1] if k not in at_input]
+    if lost:
+        raise InputError(f"old_keys: every coordinate of the old system must be one of the new "
+                         f"system's, got {lost[0]!r} that is not")
+    rows = [at[k] for k in old_keys[0]]
+    cols = [at_input[k] for k in old_keys[1]]
     out = {}
     for name in MATRIX_NAMES:
         mat = old.matrix(name)

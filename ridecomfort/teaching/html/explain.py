@@ -59,6 +59,11 @@ def explain_page(explanation: Any, *, crosscheck: Any = None,
     str
         The HTML document.
 
+    Raises
+    ------
+    InputError
+        A report in `crosscheck` names an entry the vehicle does not have.
+
     Examples
     --------
     >>> from ridecomfort.examples import load_example
@@ -80,6 +85,7 @@ def explain_page(explanation: Any, *, crosscheck: Any = None,
     else:
         reports = [crosscheck]
     system = ex.system
+    _check_reports(reports, system)
     numeric = None
     if getattr(system, "symbolic", False) and getattr(system, "values", None):
         numeric = system.numeric()
@@ -107,6 +113,19 @@ def explain_page(explanation: Any, *, crosscheck: Any = None,
              "<code>ridecomfort explain --format html</code>. Self-contained: no network "
              "access is needed to view it.</footer>"]
     return page(f"{name}: block layout and members", "\n".join(body), generator=generator())
+
+
+def _check_reports(reports: Sequence[Any], system: Any) -> None:
+    """Every disagreement a report names is an entry of this vehicle's matrices."""
+    from ...exceptions import InputError
+
+    names = set(system.dof) | set(system.inputs) | {"F"}
+    for r in reports:
+        for mm in getattr(r, "mismatches", None) or ():
+            if mm.row not in system.dof or mm.col not in names:
+                raise InputError(f"crosscheck: expected reports on this vehicle's matrices, "
+                                 f"got a disagreement at {mm.matrix}[{mm.row}, {mm.col}], an "
+                                 "entry it does not have")
 
 
 def _layout_html(ex: Any) -> str:
