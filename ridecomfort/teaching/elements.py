@@ -101,6 +101,12 @@ QUANTITIES: dict[str, tuple[Quantity, ...]] = {
         _q("cg", "tire", STIFFNESS, "c", "g{index}", damper="kg"),
         _q("kg", "tire damping", DAMPING, "k", "g{index}"),
         _q("mu", "unsprung mass", INERTIA, "m", "u{index}"),
+        # beyond the paper (issue 14): read when the parameter table has these fields
+        _q("ks", "anti-roll bar", STIFFNESS, "k", "s{index}",
+           note="its rate at the wheels, N m/rad"),
+        _q("s", "spring half track of the solid axle", GEOMETRY, "s", "{index}"),
+        _q("mb", "solid axle's beam mass", INERTIA, "m", "b{index}"),
+        _q("Ib", "solid axle's beam roll inertia", INERTIA, "I", "b{index}"),
     ),
     "mass": (
         _q("m", "mass", INERTIA, "m", "{index}"),
@@ -186,6 +192,8 @@ def _records(P: Any, vehicle: Vehicle) -> Iterator[tuple[str, Any, str, tuple, s
         yield "axle", a, f"axle {ax.number}", ("axle", ax.number), str(ax.number)
     for i, (a, am) in enumerate(zip(P.added, vehicle.added_masses, strict=True), start=1):
         element = f"added mass {i} ({am.name})"
+        if getattr(am, "on", None) is not None:     # carried by another added mass (issue 14)
+            element += f" on {am.on}"
         yield "mass", a, element, ("mass", i), str(i)
         for k, mt in enumerate(a.mounts, start=1):
             yield "mount", mt, f"mount {k} of {element}", ("mass", i), f"{i},{k}"
@@ -314,7 +322,7 @@ class Coordinate:
 
     ``key`` names it by element: ``("a", i, "z")`` for added mass i,
     ``("body", "roll")``, ``("w", number, side)`` for the wheel of the axle
-    with that ``number``.
+    with that ``number``, ``("x", number, "z" or "roll")`` for a solid axle's beam.
     """
 
     index: int
@@ -345,11 +353,15 @@ def coordinates(vehicle: Vehicle) -> tuple[Coordinate, ...]:
             places.append((1, f"added mass {i} ({am.name}), {kind}: {_MOTION[d]}", ("a", i, d)))
     places += [(2, f"main body: {_MOTION[d]}", ("body", d)) for d in body]
     if vehicle.unsprung:
-        for w in vehicle.wheels:
-            ax = vehicle.axles[w.axle]
-            side = {"L": "left", "R": "right", "": "the"}[w.side]
-            places.append((3, f"axle {ax.number} (listed {_ordinal(w.axle + 1)}), {side} wheel: "
-                              "bounce", ("w", ax.number, w.side)))
+        for j, ax in enumerate(vehicle.axles):
+            listed = f"axle {ax.number} (listed {_ordinal(j + 1)})"
+            if getattr(ax, "solid", False):    # a beam: its bounce and roll (issue 14)
+                places += [(3, f"{listed}, solid: {_MOTION[d]}", ("x", ax.number, d))
+                           for d in ("z", "roll")]
+                continue
+            for w in (w for w in vehicle.wheels if w.axle == j):
+                side = {"L": "left", "R": "right", "": "the"}[w.side]
+                places.append((3, f"{listed}, {side} wheel: bounce", ("w", ax.number, w.side)))
     return tuple(Coordinate(k, name, block, source, key) for k, (name, (block, source, key))
                  in enumerate(zip(vehicle.dof, places, strict=True)))
 

@@ -253,8 +253,9 @@ def explain(vehicle: Vehicle, *, method: str = "formal",
     method : {"formal", "lagrange"}, optional
         Whose matrices to show: the paper's block assembly (default) or the
         energy derivation.  They agree (``ridecomfort check``).
-    only : sequence of str, optional
-        Show only these submatrices (``("c22", "c32")``); default all non-zero ones.
+    only : str or sequence of str, optional
+        Show only these submatrices (``("c22", "c32")``, or one name); default all
+        non-zero ones.
 
     Returns
     -------
@@ -284,6 +285,8 @@ def explain(vehicle: Vehicle, *, method: str = "formal",
         system = derive_system(vehicle, symbolic=True)
     else:
         raise InputError(f"method: expected 'formal' or 'lagrange', got {method!r}")
+    if isinstance(only, str):   # one name, not its letters
+        only = (only,)
     only = tuple(str(o).lower() for o in only)
     for o in only:
         if o not in BLOCK_NAMES:

@@ -40,18 +40,26 @@ _WIDTH = 100
 # -- text ------------------------------------------------------------------------------------
 
 
+def _rows_of(ex: Explanation, block: int) -> dict[tuple, list[str]]:
+    """The DOF names of one block, grouped by element (an added mass, an axle), in order."""
+    out: dict[tuple, list[str]] = {}
+    for c in ex.coordinates:
+        if c.block == block:
+            out.setdefault(c.key[:2], []).append(c.name)
+    return out
+
+
 def layout_lines(ex: Explanation) -> list[str]:
     """The block layout: n, p, m and which element gives which rows."""
     v = ex.vehicle
     lines = ["Block layout, paper eq. (4): q = [ added masses (n) | body (p) | wheels (m) ]"]
     rows: list[tuple[str, str]] = []
-    k = 0
-    for i, am in enumerate(v.added_masses, start=1):
-        size = 1 if am.kind == "one_point" else v.p
+    for (_, i), names in _rows_of(ex, 1).items():
+        am = v.added_masses[i - 1]
         what = "one spring" if am.kind == "one_point" else f"{len(am.mounts)} mounts"
-        rows.append((", ".join(v.dof[k:k + size]),
+        size = len(names)
+        rows.append((", ".join(names),
                      f"added mass {i} ({am.name}) on {what}: {size} row{'s' * (size > 1)}"))
-        k += size
     own = "bounce, roll, pitch" if v.spatial else "bounce, pitch"
     lines.append(f"  n = {ex.n}  added-mass DOF: one-point mass 1 row (bounce), "
                  f"multi-point {v.p} ({own})" if ex.n else
@@ -59,18 +67,18 @@ def layout_lines(ex: Explanation) -> list[str]:
     lines += _columns(rows, "      ")
     body = "bounce, roll, pitch" if v.spatial else "bounce, pitch (plane: no roll)"
     lines.append(f"  p = {ex.p}  body DOF ({v.model} model): {body}")
-    lines.append("      " + ", ".join(v.dof[k:k + v.p]))
-    k += v.p
+    lines.append("      " + ", ".join(c.name for c in ex.coordinates if c.block == 2))
     if ex.m:
         per = 2 if v.spatial else 1
         lines.append(f"  m = {ex.m}  wheel DOF (unsprung masses): {per} per axle, axles "
                      "as listed" + (", left (y = +b) then right" if v.spatial else ""))
+        listed = {ax.number: j for j, ax in enumerate(v.axles)}
         rows = []
-        for j, ax in enumerate(v.axles):
-            where = "ahead of" if ax.x >= 0 else "behind"
-            rows.append((", ".join(v.dof[k:k + per]),
-                         f"axle {ax.number} (listed {_ordinal(j + 1)}), {where} the CG"))
-            k += per
+        for (_, number), names in _rows_of(ex, 3).items():
+            j = listed[number]
+            where = "ahead of" if v.axles[j].x >= 0 else "behind"
+            rows.append((", ".join(names),
+                         f"axle {number} (listed {_ordinal(j + 1)}), {where} the CG"))
         lines += _columns(rows, "      ")
     else:
         lines.append("  m = 0  wheel DOF: reduced model (unsprung = false), springs in "
