@@ -16,6 +16,7 @@ from ridecomfort.teaching.induction import (
     axle_order,
     closed_form_increment,
     coordinate_keys,
+    element_symbols,
     generic_vehicle,
     walk,
 )
@@ -303,5 +304,112 @@ def test_cli_ranges_and_errors(cli):
                 ("--kind", "rigid")):
         code, out, err = cli("induction", *bad)
         assert code == 2 and out == "" and err.count("\n") == 1
-    with pytest.raises(InputError, match="--unsprung"):
+    with pytest.raises(InputError, match=r"^unsprung: "):
         walk(unsprung="maybe")
+
+
+def test_one_range_syntax_for_check_and_induction(cli):
+    """``check --axles``, ``induction --axles`` and ``--added`` read ranges with one parser."""
+    import doctest
+
+    import ridecomfort.cli.ranges as ranges
+
+    assert doctest.testmod(ranges).failed == 0
+    for text, want in (("3", (3, 3)), ("2..4", (2, 4)), ("2:4", (2, 4)), (" 2 .. 4 ", (2, 4))):
+        assert ranges.parse_range(text, low=2, high=6, what="--axles") == want
+    for bad in ("2..", "..4", "2-4", "2..4..5", "two", "4..2", "1..3", "2..7", ""):
+        with pytest.raises(InputError, match=r"^--axles: "):
+            ranges.parse_range(bad, low=2, high=6, what="--axles")
+    # the same text, the same steps, whichever separator
+    outs = {cli("induction", "--axles", a, "--added", b, "--brief", "--unsprung", "no")[1]
+            for a, b in (("2..3", "1"), ("2:3", "1:1"), ("2:3", "1..1"))}
+    assert len(outs) == 1 and "6 wheels" in outs.pop()
+    for args in (("--axles", "2:3"), ("--axles", "2..3"), ("--axles", "3")):
+        code, out, err = cli("check", "--family", "2", *args)
+        assert code == 0 and "AGREE" in out, err
+    for command, bad in (("check", "1..3"), ("check", "2-3"), ("induction", "4:2")):
+        code, out, err = cli(command, "--family", "2", "--axles", bad) if command == "check" \
+            else cli(command, "--axles", bad)
+        assert code == 2 and out == "" and err.count("\n") == 1 and "--axles" in err
+
+
+# -- the closed form is the formal side's own rule ----------------------------------------
+
+
+def test_the_closed_form_follows_the_block_rules(monkeypatch):
+    """A wrong rule for axle 3's own members moves the closed form with it: it is read off the
+    assembly, not written a third time, and the derived increment then disagrees with it."""
+    def wrong(vehicle, system, mats):
+        if any(a.number == 3 for a in vehicle.axles):
+            _symmetric(mats, system, "body.z", "body.roll", S("c3") * S("b3"))
+    monkeypatch.setattr(ridecomfort.derive.assembly, "assemble",
+                        _planted(ridecomfort.derive.assembly.assemble, wrong))
+    v = generic_vehicle(3, 0)
+    cf = closed_form_increment(v, "axle", 3)
+    z, roll = v.dof.index("body.z"), v.dof.index("body.roll")
+    assert cf["C"][z, roll] == S("b3") * S("c3")      # the planted member is the rule's now
+    r = walk(axles=(2, 3), added=(0, 0), unsprung="yes")
+    claim = next(c for c in r.steps[1].claims if c.id == "increment")
+    assert claim.status == "FAIL"
+    assert "derived ΔC - closed form: [body.z, body.roll] = -b3*c3" in claim.evidence
+    assert "formal" not in claim.evidence.replace("closed form", "")  # assembled = closed form
+
+
+def test_the_closed_form_must_be_in_the_elements_symbols(monkeypatch):
+    """A member of axle 3 at a lever of axle 1 is not a closed form in axle 3's symbols."""
+    def foreign(vehicle, system, mats):
+        if any(a.number == 3 for a in vehicle.axles):
+            _symmetric(mats, system, "body.z", "body.pitch", S("c3") * S("a1"))
+    monkeypatch.setattr(ridecomfort.derive.assembly, "assemble",
+                        _planted(ridecomfort.derive.assembly.assemble, foreign))
+    r = walk(axles=(2, 3), added=(0, 0), unsprung="yes")
+    claim = next(c for c in r.steps[1].claims if c.id == "increment")
+    assert claim.status == "FAIL"
+    assert claim.evidence.startswith("the closed form of axle 3 uses a1, not its own symbols")
+
+
+def test_element_symbols_come_from_the_parameter_table():
+    from ridecomfort.derive.parameters import parameters
+
+    v = generic_vehicle(3, 2, kind="multi_point")
+    P = parameters(v, symbolic=True)
+    axle3 = P.axles[[a.number for a in v.axles].index(3)]
+    fields = (axle3.x, axle3.b, axle3.c, axle3.k, axle3.cg, axle3.kg, axle3.mu)
+    assert element_symbols(v, "axle", 3) == frozenset().union(*(f.free_symbols for f in fields))
+    unit = P.added[1]
+    want = {unit.m, unit.Ixa, unit.Iya, unit.eX, unit.eY}
+    want |= {x for mt in unit.mounts for x in (mt.dx, mt.dy, mt.cc, mt.bc)}
+    assert element_symbols(v, "mass", 2) == frozenset(want) and len(want) == 21
+    for kind, index, match in (("wheel", 1, r"^kind: expected 'axle' or 'mass'"),
+                               ("axle", 4, r"^index: expected one of 1, 3, 2 \(the axle"),
+                               ("mass", 0, r"^index: ")):
+        with pytest.raises(InputError, match=match):
+            closed_form_increment(v, kind, index)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"axles": 3}, r"^axles: need 2 <= lo <= hi <= 6 \(a pair of whole numbers\), got 3"),
+    ({"axles": (3, 2)}, r"^axles: need"),
+    ({"added": (0, 1.5)}, r"^added: need 0 <= lo <= hi <= 4"),
+    ({"added": (True, 1)}, r"^added: "),
+    ({"kind": "rigid"}, r"^kind: expected 'one_point' or 'multi_point', got 'rigid'"),
+    ({"model": None}, r"^model: expected 'spatial' or 'plane', got None"),
+])
+def test_walk_names_its_parameters(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        walk(**kwargs)
+
+
+def test_claims_and_embeddings_refuse_what_they_do_not_know():
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.teaching.claims import ClaimResult
+    from ridecomfort.teaching.sequence import embed
+
+    with pytest.raises(InputError, match=r"^id: expected one of sizes, "):
+        ClaimResult("c44_diagonal", "PASS", "")
+    with pytest.raises(InputError, match=r"^status: expected one of PASS, FAIL, COND, N/A"):
+        ClaimResult("sizes", "OK", "")
+    big, small = generic_vehicle(3, 1), generic_vehicle(2, 1)
+    with pytest.raises(InputError, match=r"^old_keys: every coordinate of the old system"):
+        embed(assemble(big, symbolic=True), coordinate_keys(big),
+              assemble(small, symbolic=True), coordinate_keys(small))
