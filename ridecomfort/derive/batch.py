@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import InputError
+from ..model.system import MATRIX_NAMES
 from ..model.vehicle import Vehicle
 from .assembly import _Layout, _layout, _levers, _loads, _masses, _rates
 from .parameters import Parameters, parameters
@@ -272,7 +273,7 @@ class Topology:
         BatchSystem
         """
         P = self.parameter_matrix(values)
-        mats = self._matrices(P, ("M", "B", "C", "Kh", "Bh", "F"))
+        mats = self._matrices(P, (*MATRIX_NAMES, "F"))
         return BatchSystem(**mats, dof=self.dof, inputs=self.inputs)
 
     def _frequencies(self, P: np.ndarray) -> np.ndarray:

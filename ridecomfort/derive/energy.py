@@ -58,7 +58,7 @@ from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
 from ..model.symbols import symbolic_vehicle
-from ..model.system import LinearSystem
+from ..model.system import MATRIX_NAMES, LinearSystem
 from ..model.vehicle import Vehicle
 
 __all__ = ["Element", "Energies", "energies", "derive_system", "equations", "KINEMATICS"]
@@ -382,7 +382,7 @@ def derive_system(vehicle: Vehicle, *, symbolic: bool = False,
     """
     E = energies(vehicle, symbolic=symbolic, kinematics=kinematics)
     eom = _eom(E)
-    mats = {name: getattr(eom, name) for name in ("M", "B", "C", "Kh", "Bh", "F")}
+    mats = {name: getattr(eom, name) for name in (*MATRIX_NAMES, "F")}
     if not symbolic:
         mats["F"] = mats["F"].reshape(-1)
     return LinearSystem(**mats, dof=vehicle.dof, inputs=vehicle.inputs, n=vehicle.n,

@@ -9,6 +9,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .names import MATRIX_NAMES
+
 if TYPE_CHECKING:
     from ..model.system import LinearSystem
 
@@ -71,7 +73,7 @@ def _breaks(system: LinearSystem) -> tuple[int, ...]:
     return tuple(sorted({b for b in (system.n, system.n + system.p) if 0 < b < system.n_dof}))
 
 
-def system_text(system: LinearSystem, names: tuple[str, ...] = ("M", "B", "C", "Kh", "Bh")) -> str:
+def system_text(system: LinearSystem, names: tuple[str, ...] = MATRIX_NAMES) -> str:
     """Each matrix with its DOF names and the block boundaries n | p | m visible."""
     breaks = _breaks(system)
     kind = "symbolic" if system.symbolic else "numeric"
@@ -108,7 +110,7 @@ def system_json(system: LinearSystem) -> dict[str, Any]:
         "inputs": list(system.inputs),
         "sizes": {"n": system.n, "p": system.p, "m": system.m},
     }
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         out[name] = [[_json_entry(v, system.symbolic) for v in row]
                      for row in _grid(system.matrix(name))]
     return out
@@ -145,7 +147,7 @@ def system_latex(system: LinearSystem) -> str:
     """
     parts = [f"% q = [{', '.join(system.dof)}]", f"% h = [{', '.join(system.inputs)}]",
              f"% blocks: n = {system.n}, p = {system.p}, m = {system.m}"]
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         tex = "K_h" if name == "Kh" else "B_h" if name == "Bh" else name
         parts.append(f"\\[\n{tex} = {matrix_latex(system.matrix(name), LATEX_DIGITS)}\n\\]")
     return "\n".join(parts) + "\n"
@@ -251,7 +253,7 @@ def system_html(system: LinearSystem) -> str:
     kind = "symbolic" if system.symbolic else "numeric"
     out = [f"<p>{html.escape(system.method)} assembly, {kind}: n = {system.n}, p = {system.p}, "
            f"m = {system.m} ({system.n_dof} &times; {system.n_dof})</p>"]
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         square = name in ("M", "B", "C")
         cols = system.dof if square else system.inputs
         out.append(f"<h4>{html.escape(titles[name])}</h4>")

@@ -85,6 +85,7 @@ from pathlib import Path
 from typing import Any
 
 from ..exceptions import FormulaError, InputError
+from .names import MATRIX_NAMES
 
 __all__ = [
     "MatrixFile",
@@ -105,7 +106,7 @@ __all__ = [
 ]
 
 #: The matrices a file may hold, in C-1 order.
-MATRIX_KEYS = ("M", "B", "C", "Kh", "Bh")
+MATRIX_KEYS = MATRIX_NAMES
 _SQUARE = ("M", "B", "C")
 _TEXT_KEYS = ("source", "note")
 _INFO_KEYS = ("method", "symbolic", "sizes")

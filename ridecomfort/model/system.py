@@ -8,13 +8,13 @@ from typing import Any
 
 import numpy as np
 
+from ..io.names import MATRIX_NAMES
+
 __all__ = ["LinearSystem", "BLOCK_INDEX_NAMES"]
 
 #: The paper's submatrix indices: 1 added masses, 2 main body, 3 wheels.
 BLOCK_INDEX_NAMES = {1: "added masses", 2: "body", 3: "wheels"}
 
-#: The coefficient matrices, in the order of C-1.
-MATRIX_NAMES = ("M", "B", "C", "Kh", "Bh")
 _MATRICES = MATRIX_NAMES
 
 
