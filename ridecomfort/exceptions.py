@@ -15,6 +15,7 @@ __all__ = [
     "FormulaError",
     "UnknownNameError",
     "ComputationError",
+    "OutOfRangeError",
     "RideComfortWarning",
     "LiftOffWarning",
 ]
@@ -48,6 +49,10 @@ class InputError(RideComfortError, ValueError):
 
 class FormulaError(InputError):
     """A formula string that the restricted grammar does not accept."""
+
+
+class OutOfRangeError(InputError, IndexError):
+    """An index outside its range (a coordinate number of a system); also an IndexError."""
 
 
 class UnknownNameError(InputError, KeyError):

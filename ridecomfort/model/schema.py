@@ -614,7 +614,10 @@ def _toml_value(v: Any) -> str:
         return repr(v)
     if isinstance(v, str):
         return json.dumps(v, ensure_ascii=False)
-    raise TypeError(f"cannot write {v!r} as TOML")
+    from ..exceptions import InputError
+
+    raise InputError(f"to_toml: a description holds numbers, strings and booleans; cannot "
+                     f"write {v!r}")
 
 
 def dump_toml(data: dict[str, Any]) -> str:

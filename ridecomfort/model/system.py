@@ -110,7 +110,10 @@ class LinearSystem:
     def block_index(self, i: int) -> int:
         """Paper block index (1, 2 or 3) of coordinate `i` (0-based)."""
         if not 0 <= i < self.n_dof:
-            raise IndexError(f"coordinate index {i} out of range 0..{self.n_dof - 1}")
+            from ..exceptions import OutOfRangeError
+
+            raise OutOfRangeError(f"block_index: coordinate index must be 0..{self.n_dof - 1}, "
+                                  f"got {i}")
         if i < self.n:
             return 1
         return 2 if i < self.n + self.p else 3
@@ -135,14 +138,19 @@ class LinearSystem:
         return f"{matrix.lower()}{i}{self.block_index(col)}"
 
     def block(self, name: str):
-        """A submatrix by the paper's name, e.g. ``system.block("c22")``."""
+        """A submatrix by the paper's name, e.g. ``system.block("c22")``, ``"kh3"``, ``"f2"``."""
         key = name.lower()
+        if len(key) == 2 and key[0] == "f" and key[1] in "123":
+            return self.matrix("F")[self.block_slice(int(key[1])), :]
         if key[:2] in ("kh", "bh") and len(key) == 3:
             return getattr(self, key[:2].capitalize())[self.block_slice(int(key[2])), :]
         if len(key) == 3 and key[0] in "mbc" and key[1] in "123" and key[2] in "123":
             mat = self.matrix(key[0].upper())
             return mat[self.block_slice(int(key[1])), self.block_slice(int(key[2]))]
-        raise KeyError(f"block: expected a name like 'c22', 'm11' or 'kh3', got {name!r}")
+        from ..exceptions import UnknownNameError
+
+        raise UnknownNameError(f"block: expected a name like 'c22', 'm11', 'kh3' or 'f2', got "
+                               f"{name!r}")
 
     def numeric(self, values: Mapping[Any, float] | None = None) -> LinearSystem:
         """This system with numbers in place of symbols.
