@@ -6,13 +6,21 @@ import argparse
 import sys
 import time
 
-from .common import add_format_argument, add_vehicle_arguments, formatter, load_vehicle, print_json
+from .common import (
+    add_format_argument,
+    add_kinematics_argument,
+    add_vehicle_arguments,
+    formatter,
+    load_vehicle,
+    print_json,
+)
 from .ranges import range_type
 
 EPILOG = """\
 examples:
   ridecomfort check                                  # the built-in 8-wheel truck, numerically
   ridecomfort check --example paper-4-wheel --symbolic
+  ridecomfort check --example car --kinematics exact   # true rotations, linearised
   ridecomfort check car.toml --format json
   ridecomfort check --example paper-4-wheel --against paper-C.json
   ridecomfort check --family 200 --seed 7            # 200 random 4-8 wheel vehicles
@@ -44,6 +52,7 @@ def register(sub) -> None:
                    "also accepted; default 2..4, i.e. 4 to 8 wheels)")
     p.add_argument("--rtol", type=float, default=None,
                    help="numeric tolerance, scaled per entry by sqrt(d_i d_j) (default 1e-9)")
+    add_kinematics_argument(p)
     add_format_argument(p, ("text", "json"))
     p.set_defaults(run=run)
 
@@ -79,7 +88,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         from ..derive.crosscheck import crosscheck
 
-        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol)
+        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol,
+                            kinematics=args.kinematics)
         labels = ("formal", "derived")
     if args.format == "json":
         print_json(report.to_dict())

@@ -34,6 +34,14 @@ def load_vehicle(args: argparse.Namespace):
     return load_example(args.example or DEFAULT_EXAMPLE)
 
 
+def add_kinematics_argument(parser: argparse.ArgumentParser) -> None:
+    """--kinematics small|exact: how the energy side moves the body's points."""
+    parser.add_argument("--kinematics", choices=("small", "exact"), default="small",
+                        help="the energy side's body kinematics: 'small' angles (C-2, the "
+                        "default) or 'exact' rotations, linearised about rest (the same "
+                        "matrices, derived another way)")
+
+
 def add_format_argument(parser: argparse.ArgumentParser, choices: tuple[str, ...]) -> None:
     parser.add_argument("--format", choices=choices, default=choices[0],
                         help=f"output format (default: {choices[0]})")

@@ -5,7 +5,12 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import add_format_argument, add_vehicle_arguments, formatter
+from .common import (
+    add_format_argument,
+    add_kinematics_argument,
+    add_vehicle_arguments,
+    formatter,
+)
 
 EPILOG = """\
 examples:
@@ -28,6 +33,7 @@ def register(sub) -> None:
         "spring in series with the tire come out of the equations.",
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
+    add_kinematics_argument(p)
     p.add_argument("--numeric", action="store_true",
                    help="numbers instead of the symbols of CONTRACT.md section 6")
     add_format_argument(p, ("text", "latex"))
@@ -85,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     from .common import load_vehicle
 
     vehicle = load_vehicle(args)
-    s = derive_system(vehicle, symbolic=not args.numeric)
+    s = derive_system(vehicle, symbolic=not args.numeric, kinematics=args.kinematics)
     dof, inputs = list(s.dof), list(s.inputs)
     lines = []
     latex = args.format == "latex"

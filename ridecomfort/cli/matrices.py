@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from ..exceptions import InputError
-from .common import add_vehicle_arguments, formatter, load_vehicle
+from .common import add_kinematics_argument, add_vehicle_arguments, formatter, load_vehicle
 
 EPILOG = """\
 examples:
@@ -48,6 +48,7 @@ def register(sub) -> None:
     p.add_argument("--method", choices=("formal", "lagrange"), default="formal",
                    help="formal: the paper's block assembly (default); lagrange: the energy "
                    "derivation")
+    add_kinematics_argument(p)
     p.add_argument("--format", choices=TEXT_FORMATS + EXPORT_FORMATS, default=None,
                    help="output format (default: from the ending of -o, .json .tex .npz .mat; "
                    "else text)")
@@ -57,12 +58,12 @@ def register(sub) -> None:
     p.set_defaults(run=run)
 
 
-def build_system(vehicle, *, method: str, symbolic: bool):
+def build_system(vehicle, *, method: str, symbolic: bool, kinematics: str = "small"):
     """The system of `vehicle` by the named method."""
     if method == "lagrange":
         from ..derive.energy import derive_system
 
-        return derive_system(vehicle, symbolic=symbolic)
+        return derive_system(vehicle, symbolic=symbolic, kinematics=kinematics)
     from ..derive.assembly import assemble
 
     return assemble(vehicle, symbolic=symbolic)
@@ -101,7 +102,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--format {fmt}: holds numbers, not formulas; drop --symbolic, or "
                          "write symbolic matrices with --format json, latex or csv")
     vehicle = load_vehicle(args)
-    system = build_system(vehicle, method=args.method, symbolic=args.symbolic)
+    system = build_system(vehicle, method=args.method, symbolic=args.symbolic,
+                          kinematics=args.kinematics)
     if fmt in EXPORT_FORMATS:
         from ..io.exports import write_export
 
