@@ -218,8 +218,11 @@ def test_body_point_text_and_checks():
     assert BodyPoint.parse("body@y=0.3,x=1") == BodyPoint(1.0, 0.3)
     assert str(BodyPoint(0.1 + 0.2, -1.0)) == "body@x=0.30000000000000004,y=-1"  # exact
     assert BodyPoint.parse(str(BodyPoint(0.1 + 0.2))) == BodyPoint(0.1 + 0.2)
-    for bad, match in [(("x", 0.0), "point: x must be a number"),
-                       ((float("inf"), 0.0), "point: x must be a finite number")]:
+    for bad, match in [(("x", 0.0), "point: x: must be a number from -100 to 100 m"),
+                       ((float("inf"), 0.0), "point: x: must be a finite number from -100 to "
+                        "100 m"),
+                       ((1e308, 0.0), "point: x: must be a finite number from -100 to 100 m, "
+                        "got 1e[+]308")]:
         with pytest.raises(InputError, match=match):
             BodyPoint(*bad)
     with pytest.raises(InputError, match=r"^where: expected body@x=X\[,y=Y\]"):

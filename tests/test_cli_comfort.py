@@ -43,7 +43,8 @@ def test_json_report_schema_and_values_equal_the_api(run):
     assert status == 0, err
     data = _strict(out)
     assert set(data) == {"kind", "vehicle", "road", "method", "speed_m_s", "duration_s", "grid",
-                         "record", "points"}
+                         "record", "points", "lift_off"}
+    assert data["lift_off"] is None     # no time history in the frequency domain
     assert (data["kind"], data["method"], data["speed_m_s"], data["duration_s"]) == \
         ("report", "frequency", 20.0, 120.0)
     assert data["record"] is None
@@ -182,10 +183,18 @@ def test_missing_matplotlib_is_a_clear_exit_2(run, monkeypatch):
     (["--speed", "10:30"], "--speed: a sweep is START:STOP:STEP"),
     (["--speed", "fast"], "--speed: a speed must be a number (m/s), got 'fast'"),
     (["--speed", "-5"], "--speed: must be > 0 (m/s), got -5"),
-    (["--speed", "1:1000:1"], "more than 200"),
-    (["--speed", "20", "--duration", "0"], "--duration: must be a finite number > 0 (s), got 0"),
-    (["--speed", "20", "--duration", "-3"], "--duration: must be a finite number > 0"),
-    (["--speed", "20", "--method", "time", "--dt", "0"], "--dt: must be a finite number > 0"),
+    (["--speed", "1:100:0.1"], "the sweep has 991 speeds, more than 200"),
+    (["--speed", "1:1000:1"], "--speed: must be a finite number from 0.1 to 150 m/s, got 1000"),
+    (["--speed", "1e300"], "--speed: must be a finite number from 0.1 to 150 m/s, got 1e+300"),
+    (["--speed", "20", "--duration", "0"],
+     "--duration: must be a finite number from 0.001 to 1e+06 s, got 0"),
+    (["--speed", "20", "--duration", "-3"], "--duration: must be a finite number from 0.001"),
+    (["--speed", "20", "--duration", "1e300"], "--duration: must be a finite number from 0.001"),
+    (["--speed", "20", "--method", "time", "--dt", "0"],
+     "--dt: must be a finite number from 1e-06 to 1 s, got 0"),
+    (["--speed", "20", "--method", "time", "--dt", "0.02"],
+     "--dt: must be <= 0.005 s to resolve ISO 2631-1's band up to 80 Hz (at least 2.5 samples "
+     "per period), got 0.02"),
     (["--speed", "20", "--method", "time", "--settle", "-1"], "--settle: must be a finite"),
     (["--speed", "20", "--method", "time", "--duration", "0.001"], "--dt: must be <= --duration"),
 ])

@@ -25,14 +25,15 @@ def test_modes_json_schema_sorted_and_equal_to_the_api(run, name):
     ref = modes(assemble(vehicle))
     assert len(data["undamped"]) == len(vehicle.dof)
     for e, f in zip(data["undamped"], ref.undamped_hz, strict=True):
-        assert set(e) == {"frequency_hz", "dominant", "share", "shape"}
+        assert set(e) == {"frequency_hz", "name", "dominant", "share", "shape"}
         assert list(e["shape"]) == list(vehicle.dof)
         assert e["dominant"] in vehicle.dof and 0 < e["share"] <= 1
         assert e["shape"][e["dominant"]] != 0
         assert max(abs(v) for v in e["shape"].values()) == pytest.approx(1.0, rel=1e-14)
         assert e["frequency_hz"] == pytest.approx(f, rel=1e-14)
     for e in data["damped"]:
-        assert set(e) == {"frequency_hz", "natural_hz", "damping_ratio", "dominant", "share"}
+        assert set(e) == {"frequency_hz", "natural_hz", "damping_ratio", "name", "dominant",
+                          "share"}
         assert e["natural_hz"] >= e["frequency_hz"] >= 0
         assert 0 <= e["damping_ratio"]
     for key in ("undamped", "damped"):
@@ -45,8 +46,11 @@ def test_modes_text_table(run):
     assert status == 0 and err == ""
     assert "Undamped natural frequencies" in out and "Damped modes" in out
     ref = modes(assemble(load_example("car")))
-    for f, d in zip(ref.undamped_hz, ref.undamped_dominant, strict=True):
-        assert f"{f:>9.3f}  {d}" in out
+    for k, (f, name) in enumerate(zip(ref.undamped_hz, ref.undamped_names, strict=True)):
+        row = next(ln for ln in out.splitlines() if ln.startswith(f"  {k + 1:>3}  {f:>9.3f}  "))
+        assert f" {name} " in row and row.endswith(ref.shape_text(k))
+    # the front axle's wheels: in phase (hop) and against each other (tramp), told apart
+    assert "axle 1 hop" in out and "axle 1 tramp" in out and "body bounce" in out
 
 
 def test_modes_from_file(run, tmp_path):
@@ -85,7 +89,16 @@ def test_frf_json_equals_the_api(run):
         assert_allclose(c["phase_deg"], np.degrees(np.angle(fr.H[:, k, 0])), rtol=1e-12,
                         atol=1e-12)
         i = int(np.argmax(c["magnitude"]))
-        assert c["peak"] == {"frequency_hz": f[i], "magnitude": c["magnitude"][i]}
+        peak = c["peak"]
+        assert peak["largest_sample"] == {"frequency_hz": f[i], "magnitude": c["magnitude"][i]}
+        assert not peak["at_edge"] and peak["magnitude"] >= c["magnitude"][i]
+        # the refined peak is the true one: the largest |H| on a fine grid between the
+        # neighbours of the largest sample
+        fine = np.geomspace(f[i - 1], f[i + 1], 20001)
+        mag = np.abs(road_frequency_response(assemble(vehicle), fine, vehicle=vehicle,
+                                             speed=20.0, outputs=[names[k]]).H[:, 0, 0])
+        assert peak["magnitude"] == pytest.approx(mag.max(), rel=1e-9)
+        assert peak["frequency_hz"] == pytest.approx(fine[mag.argmax()], rel=1e-3)
     # the body bounce resonance is about 1.2 Hz for the car
     assert 1.0 < data["channels"][0]["peak"]["frequency_hz"] < 1.6
 
@@ -95,15 +108,23 @@ def test_frf_rms_to_an_iso_road(run):
                            "--road-class", "c", "--format", "json", "--points", "5")
     assert status == 0, err
     data = json.loads(out)
-    assert data["road"] == {"iso8608_class": "C", "tracks": "isotropic",
-                            "rms_band_hz": [0.5, 30.0]}
-    from ridecomfort.dynamics.frequency import frequency_grid, iso8608_response
+    road = dict(data["road"])
+    assert road.pop("rms_rel_change") < 1e-6
+    assert road == {"iso8608_class": "C", "tracks": "isotropic", "rms_band_hz": [0.5, 30.0],
+                    "rms_rule": "composite Simpson in ln f", "rms_points_per_decade": 200}
+    from ridecomfort.dynamics.frequency import iso8608_response
 
     v = load_example("half-car")
-    f = frequency_grid(0.5, 30.0, 8001, spacing="linear")
-    ref = iso8608_response(assemble(v), f, speed=20.0, road_class="C", outputs=["body.z"])
+
+    def reference(points):  # trapezoid on a geometric grid (independent of the CLI's rule)
+        f = np.geomspace(0.5, 30.0, points)
+        return iso8608_response(assemble(v), f, speed=20.0, road_class="C",
+                                outputs=["body.z"]).rms[0]
+
+    coarse, fine = reference(20001), reference(40001)
+    assert fine == pytest.approx(coarse, rel=1e-7)
     c = data["channels"][0]
-    assert c["rms"] == pytest.approx(ref.rms[0], rel=1e-12) and c["rms_unit"] == "m"
+    assert c["rms"] == pytest.approx(fine, rel=1e-6) and c["rms_unit"] == "m"
     status, text, _ = run("frf", "--example", "half-car", "--speed", "20", "--fmax", "30",
                           "--road-class", "C", "--points", "5")
     assert status == 0 and "r.m.s." in text and "class C" in text
@@ -139,16 +160,18 @@ def test_frf_plot_without_matplotlib(run, monkeypatch, tmp_path):
 
 
 @pytest.mark.parametrize(("args", "match"), [
-    (["--speed", "0"], "--speed: must be a finite number > 0"),
-    (["--speed", "-5"], "--speed: must be a finite number > 0"),
-    (["--speed", "nan"], "--speed: must be a finite number > 0"),
+    (["--speed", "0"], "--speed: must be a finite number from 0.1 to 150 m/s, got 0"),
+    (["--speed", "-5"], "--speed: must be a finite number from 0.1 to 150 m/s, got -5"),
+    (["--speed", "nan"], "--speed: must be a finite number from 0.1 to 150 m/s, got nan"),
     (["--speed", "10", "--fmin", "5", "--fmax", "5"], "--fmin: must be < --fmax"),
     (["--speed", "10", "--fmin", "20", "--fmax", "5"], "--fmin: must be < --fmax"),
-    (["--speed", "10", "--fmin", "0"], "--fmin: must be a finite number > 0"),
-    (["--speed", "10", "--points", "1"], "--points: must be >= 2"),
+    (["--speed", "10", "--fmin", "0"], "--fmin: must be a finite number from 0.001 to 10000 Hz"),
+    (["--speed", "10", "--fmax", "1e300"], "--fmax: must be a finite number from 0.001 to 10000"),
+    (["--speed", "10", "--points", "1"], "--points: must be a whole number from 2 to 1000000"),
+    (["--speed", "10", "--points", "2.5"], "--points: must be a whole number from 2"),
     (["--speed", "10", "--output-channel", "body.x"], "channel 'body.x': unknown"),
     (["--speed", "10", "--road-class", "Z"], "--road-class: expected one of A, B"),
-    (["--speed", "fast"], "invalid float value"),
+    (["--speed", "fast"], "--speed: must be a number from 0.1 to 150 m/s, got 'fast'"),
     ([], "the following arguments are required: --speed"),
 ])
 def test_frf_bad_input_exit_2(run, args, match):

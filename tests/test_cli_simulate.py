@@ -22,14 +22,25 @@ def run(cli):
 
 
 def _read_csv(path):
+    """Names (the header without its units) and the data of a CSV written by --output."""
     with open(path, newline="", encoding="utf-8") as fh:
         rows = list(csv.reader(fh))
-    return rows[0], np.array(rows[1:], dtype=float)
+    return [c.split(" [", 1)[0] for c in rows[0]], np.array(rows[1:], dtype=float)
+
+
+def _units(path):
+    with open(path, newline="", encoding="utf-8") as fh:
+        header = next(csv.reader(fh))
+    return {c.split(" [", 1)[0]: c.split(" [", 1)[1].rstrip("]") for c in header if " [" in c}
 
 
 def test_summary_table(run):
     code, out, err = run("--example", "car", "--road", BUMP, "--speed", "10", "--duration", "2")
-    assert code == 0 and err == ""
+    assert code == 0
+    # the README's example lifts every wheel off: one warning line, the first times named
+    assert err.splitlines() == [err.rstrip("\n")]
+    assert err.startswith("ridecomfort: warning: simulate: lift-off: the total tire force "
+                          "(static load + dynamic) goes below zero at w1L at t = 0.139 s, ")
     lines = out.splitlines()
     assert lines[0] == f"two-axle car at 10 m/s on {BUMP}, exact"
     assert lines[1].startswith("t = 0 ... 2 s, 2001 samples every 0.001 s")
@@ -73,7 +84,10 @@ def test_csv_columns_and_sampling(run, tmp_path):
     dof = list(v.dof)
     assert names == (["t"] + dof + [f"{d}:{q}" for d in dof for q in ("vel", "acc")]
                      + ["w1:travel", "w1:tire_force", "w2:travel", "w2:tire_force",
-                        "body@x=1.2,y=0:acc"])
+                        "body@x=1.2,y=0:acc", "h1", "h2", "h1:rate", "h2:rate"])
+    units = _units(path)
+    assert units["t"] == "s" and units["body.pitch"] == "rad" and units["a1.z:acc"] == "m/s²"
+    assert units["w1:tire_force"] == "N" and units["h1"] == "m" and units["h2:rate"] == "m/s"
     assert data.shape == (26, len(names))  # t = 0, 0.001, ..., 0.025 <= 0.0255
     assert_allclose(data[:, 0], 0.001 * np.arange(26), rtol=0, atol=1e-15)
     road = parse_road(BUMP) + parse_road("sine:amplitude=0.005,wavelength=3,track=left")
@@ -84,6 +98,8 @@ def test_csv_columns_and_sampling(run, tmp_path):
     assert_allclose(col["w2:tire_force"], ref.channel("w2:tire_force"), rtol=1e-9, atol=1e-9)
     assert_allclose(col["body@x=1.2,y=0:acc"], ref.qdd[1] + 1.2 * ref.qdd[2], rtol=1e-9,
                     atol=1e-12)
+    assert_allclose(col["h2"], ref.h[1], rtol=1e-9, atol=1e-15)   # the road under the wheels
+    assert_allclose(col["h1:rate"], ref.hd[0], rtol=1e-9, atol=1e-12)
 
 
 def test_plot_writes_a_png(run, tmp_path):
@@ -105,11 +121,13 @@ def test_plot_without_matplotlib(run, tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--speed", "0"], "--speed: must be a finite number > 0 (m/s), got 0.0"),
-    (["--speed", "nan"], "--speed: must be a finite number > 0"),
-    (["--duration", "-1"], "--duration: must be a finite number > 0 (s), got -1.0"),
-    (["--dt", "0"], "--dt: must be a finite number > 0 (s), got 0.0"),
-    (["--dt", "5"], "dt: must be <= duration"),
+    (["--speed", "0"], "--speed: must be a finite number from 0.1 to 150 m/s, got 0"),
+    (["--speed", "nan"], "--speed: must be a finite number from 0.1 to 150 m/s, got nan"),
+    (["--duration", "-1"], "--duration: must be a finite number from 0.001 to 1e+06 s, got -1"),
+    (["--dt", "0"], "--dt: must be a finite number from 1e-06 to 1 s, got 0"),
+    (["--dt", "0.5", "--duration", "0.2"], "--dt: must be <= --duration = 0.2 s, got 0.5"),
+    (["--dt", "0.05"], "--dt: 0.05 s samples the road every 0.5 m, its shortest feature (a "
+     "bump's length, the shortest wavelength) is 0.5 m: use --dt <= 0.00833 s"),
     (["--road", "hump:height=1"], "--road: unknown shape 'hump'; expected one of bump, "
      "pothole, sine, ramp, iso8608, csv, flat"),
     (["--road", "bump:height=0.05,length=0.5,width=1"], "unknown parameter 'width'; "
@@ -129,7 +147,9 @@ def test_bad_input_exits_2_with_one_line(run, args, message):
 
 
 @pytest.mark.parametrize("text, message", [
-    ("0,0,0\n1,0.01,0\n0.5,0,0\n", "line 3: distance must increase, got 0.5 after 1.0"),
+    ("0,0,0\n1,0.01,0\n0.5,0,0\n", "line 3: distance must increase, got 0.5 after 1"),
+    ("0,0\n1e-300,1\n2e-300,0\n", "line 2: distance must increase by at least 0.0001 m"),
+    ("0,0\n1,1e300\n", "line 2: height must be a finite number from -10000 to 10000 m"),
     ("0,0,0\n1,nan,0\n", "line 2: must be a finite number"),
     ("0,0,0\n", "linear interpolation needs at least 2 points, got 1"),
 ])

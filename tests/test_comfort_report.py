@@ -49,7 +49,7 @@ from ridecomfort.derive.assembly import assemble
 from ridecomfort.dynamics.channels import BodyPoint, Channel
 from ridecomfort.dynamics.frequency import road_frequency_response
 from ridecomfort.examples import load_example
-from ridecomfort.exceptions import InputError
+from ridecomfort.exceptions import InputError, RideComfortWarning
 from ridecomfort.road import iso8608
 
 SPEED = 20.0
@@ -342,7 +342,8 @@ def test_parse_point_forms_and_errors():
     assert parse_point("a1", half, rotational=True).channels == (
         Channel.dof("a1.z", "acc"), Channel.dof("body.pitch", "acc"))
     for bad, msg in [("a2", "unknown added mass 'a2'"), ("seat", "unknown point 'seat'"),
-                     ("body:y=1", "x is required"), ("body:x=one", "x must be a number"),
+                     ("body:y=1", "x is required"),
+                     ("body:x=one", "x: must be a number from -100 to 100"),
                      ("body:z=1", "expected body@x=X")]:
         with pytest.raises(InputError, match=msg):
             parse_point(bad, car)
@@ -395,8 +396,8 @@ def test_speed_sweep_equals_single_reports(car):
 
 
 @pytest.mark.parametrize("kwargs, msg", [
-    ({"speed": 0.0}, "speed: must be a finite number > 0"),
-    ({"speed": 10.0, "duration": -1.0}, "duration: must be a finite number > 0"),
+    ({"speed": 0.0}, "speed: must be a finite number from 0.1 to 150 m/s, got 0"),
+    ({"speed": 10.0, "duration": -1.0}, "duration: must be a finite number from 0.001 to 1e"),
     ({"speed": 10.0, "band": (80.0, 0.5)}, "band: must satisfy"),
     ({"speed": 10.0, "method": "fft"}, "method: expected one of frequency, time"),
     ({"speed": 10.0, "dt": 0.01}, "unknown option 'dt' for the frequency method"),
@@ -448,7 +449,7 @@ def test_a_statistical_error_that_cannot_be_estimated_is_a_warning(car):
             return np.zeros_like(n)
 
     road = dataclasses.replace(parse_road("sine:amplitude=0.01,wavelength=4"), spectrum=NotAPsd())
-    with pytest.warns(RuntimeWarning, match="statistical error of a_w and VDV could not be "
+    with pytest.warns(RideComfortWarning, match="statistical error of a_w and VDV could not be "
                       "estimated .*spectrum: psd"):
         rep = time_comfort(system, road, vehicle=vehicle, speed=16.0, duration=2.0)
     z = rep.points[0].axis("z")

@@ -509,7 +509,8 @@ def test_a_singular_frequency_response_is_a_computation_error_not_bad_input():
 
 @pytest.mark.parametrize("args, match", [
     (("low", 5.0, 10), "fmin and fmax must be numbers"),
-    ((1.0, 5.0, "ten"), "points: must be an integer >= 2, got 'ten'"),
+    ((1.0, 5.0, "ten"), "points: must be a whole number from 2 to 1000000, got 'ten'"),
+    ((1.0, 5.0, 10**23), "points: must be a whole number from 2 to 1000000, got a 24-digit"),
     ((1.0, 5.0, 2.5), "points"),
     ((1.0, 5.0, True), "points"),
 ])

@@ -90,7 +90,7 @@ def test_single_dof_overdamped():
     assert not r.poles.imag.any()
     assert r.to_dict()["damped"] == [{"frequency_hz": 0.0, "natural_hz": pytest.approx(
         wn / (2 * math.pi), rel=1e-12), "damping_ratio": pytest.approx(zeta, rel=1e-12),
-        "dominant": "a1.z", "share": pytest.approx(1.0)}]
+        "name": "a1 bounce", "dominant": "a1.z", "share": pytest.approx(1.0)}]
 
 
 def test_uncoupled_overdamped_and_underdamped_modes_are_paired_by_shape():
@@ -212,10 +212,11 @@ def test_json_form_is_sorted_and_complete():
     d = r.to_dict()
     assert set(d) == {"undamped", "damped"}
     for e in d["undamped"]:
-        assert set(e) == {"frequency_hz", "dominant", "share", "shape"}
+        assert set(e) == {"frequency_hz", "name", "dominant", "share", "shape"}
         assert list(e["shape"]) == ["body.z", "body.pitch"]
     for e in d["damped"]:
-        assert set(e) == {"frequency_hz", "natural_hz", "damping_ratio", "dominant", "share"}
+        assert set(e) == {"frequency_hz", "natural_hz", "damping_ratio", "name", "dominant",
+                          "share"}
     for key in d:
         freqs = [e["frequency_hz"] for e in d[key]]
         assert freqs == sorted(freqs)

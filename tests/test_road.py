@@ -231,7 +231,10 @@ def test_track_modes():
 @pytest.mark.parametrize("kwargs, match", [
     ({"road_class": "I"}, "expected one of A, B"),
     ({"road_class": "A", "tracks": "same"}, "tracks: expected one of"),
-    ({"road_class": "A", "n_min": 0.0}, "n_min: must be > 0"),
+    ({"road_class": "A", "n_min": 0.0}, "n_min: must be a finite number from 0.0001 to 1000 "
+                                         "cycles/m, got 0"),
+    ({"road_class": "A", "n_max": 1e300}, "n_max: must be a finite number from 0.0001 to"),
+    ({"road_class": "A", "lines": 10**12}, "lines: must be a whole number from 1 to 1000000"),
     ({"road_class": "A", "n_max": 0.005}, "n_max: must be > n_min"),
     ({"road_class": "A", "lines": 0}, "lines"),
     ({"road_class": "A", "track_width": -1.0}, "track_width"),
@@ -317,7 +320,12 @@ def test_parse_each_shape(tmp_path):
     ("bump:height=0.05,length=0.5,width=2", "unknown parameter 'width'; expected height, "
      "length, start, track"),
     ("bump:height=0.05", "missing length"),
-    ("bump:height=-0.05,length=0.5", "height: must be > 0"),
+    ("bump:height=-0.05,length=0.5", "height: must be a finite number from 1e-06 to 1 m, got "
+                                     "-0.05"),
+    ("bump:height=1e300,length=0.5", "height: must be a finite number from 1e-06 to 1 m, got "
+                                     "1e[+]300"),
+    ("bump:height=0.05,length=0.5,start=1e308", "start: must be a finite number from -1e[+]06"),
+    ("sine:amplitude=0.01,wavelength=1e-300", "wavelength: must be a finite number from 0.001"),
     ("bump:height=abc,length=0.5", "height: must be a number"),
     ("bump:height=inf,length=0.5", "finite"),
     ("bump:height=0.05,length=0.5,track=middle", "expected one of both, left, right"),
@@ -469,13 +477,14 @@ def test_iso8608_numbers_are_checked_as_numbers():
 
 
 @pytest.mark.parametrize("make, match", [
-    (lambda: Bump(0.05, 0.0), r"^Bump.length: must be a finite number > 0 \(m\), got 0.0"),
-    (lambda: Bump(-0.05, 0.5), r"^Bump.peak: must be a finite number > 0"),
+    (lambda: Bump(0.05, 0.0), r"^Bump.length: must be a finite number from 0.001 to 10000 m, "
+                              r"got 0$"),
+    (lambda: Bump(-0.05, 0.5), r"^Bump.peak: must be a finite number from 1e-06 to 1 m"),
     (lambda: Pothole(0.04, float("nan")), r"^Pothole.length"),
     (lambda: Sine(0.01, -4.0), r"^Sine.wavelength"),
     (lambda: Ramp(float("inf"), 1.0), r"^Ramp.step: must be a finite number"),
     (lambda: Bump(0.05, 0.5, start="here"), r"^Bump.start: must be a number"),
-    (lambda: iso8608("A", seed=-1), "iso8608 seed: must be a whole number >= 0"),
+    (lambda: iso8608("A", seed=-1), "iso8608 seed: must be a whole number from 0 to 4294967295"),
     (lambda: isotropic_coherence([0.1], 0.0), r"^track_width: must be > 0"),
 ])
 def test_shapes_check_their_parameters_where_they_are_made(make, match):

@@ -275,7 +275,7 @@ def test_steady_state_sine_matches_the_frequency_response():
 
 def test_response_layout_and_channels():
     sys_, v = half_car_system()
-    r = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01)
+    r = simulate(sys_, BUMP_LEFT, vehicle=v, speed=5.0, duration=0.1, dt=0.01)
     assert r.t.shape == (11,)
     assert r.q.shape == r.qd.shape == r.qdd.shape == (5, 11)
     assert r.h.shape == (2, 11)
@@ -285,14 +285,17 @@ def test_response_layout_and_channels():
     names, data = r.columns()
     assert names[:7] == ("t", "a1.z", "body.z", "body.pitch", "w1.z", "w2.z", "a1.z:vel")
     assert names[7:9] == ("a1.z:acc", "body.z:vel")
-    assert names[-4:] == ("w1:travel", "w1:tire_force", "w2:travel", "w2:tire_force")
+    assert names[-8:] == ("w1:travel", "w1:tire_force", "w2:travel", "w2:tire_force",
+                          "h1", "h2", "h1:rate", "h2:rate")
+    assert r.column_units()[-8:] == ("m", "N", "m", "N", "m", "m", "m/s", "m/s")
+    assert len(r.column_units()) == len(names)
     assert data.shape == (len(names), 11)
     assert_allclose(data[names.index("body.pitch:acc")], r.qdd[2])
     assert_allclose(data[names.index("w2:tire_force")], r.channel("w2:tire_force"))
     assert_allclose(r.channel("body.z:vel"), r.qd[1])
     with pytest.raises(InputError, match="^response: no channel"):  # not a bare KeyError
         r.channel("w3:travel")
-    extra = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
+    extra = simulate(sys_, BUMP_LEFT, vehicle=v, speed=5.0, duration=0.1, dt=0.01,
                      channels=["body@x=0.5:acc", "a1.z:acc"])
     assert_allclose(extra.values[0], extra.qdd[1] + 0.5 * extra.qdd[2], rtol=1e-14)
     assert_allclose(extra.values[1], extra.qdd[0], rtol=0)
@@ -311,15 +314,19 @@ def test_tire_force_balances_the_inertia_in_statics_and_dynamics():
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    ({"speed": 0.0}, "speed: must be a finite number > 0"),
+    ({"speed": 0.0}, "speed: must be a finite number from 0.1 to 150 m/s, got 0"),
+    ({"speed": 1e300}, "speed: must be a finite number from 0.1 to 150 m/s, got 1e"),
     ({"speed": -5.0}, "speed"),
     ({"speed": math.nan}, "speed"),
-    ({"duration": 0.0}, "duration: must be a finite number > 0"),
+    ({"duration": 0.0}, "duration: must be a finite number from 0.001 to 1e"),
     ({"duration": -1.0}, "duration"),
     ({"duration": math.inf}, "duration"),
-    ({"dt": 0.0}, "dt: must be a finite number > 0"),
+    ({"dt": 0.0}, "dt: must be a finite number from 1e-06 to 1 s, got 0"),
     ({"dt": -0.001}, "dt"),
-    ({"dt": 2.0}, "dt: must be <= duration"),
+    ({"dt": 0.5, "duration": 0.2}, "dt: must be <= duration"),
+    ({"dt": 0.02, "road": BUMP_LEFT},
+     r"dt: 0.02 s samples the road every 0.2 m, its shortest feature .* is 0.5 m: use dt "
+     r"<= 0.00833 s"),
     ({"dt": "x"}, "dt: must be a number"),
     ({"method": "euler"}, "method: expected one of exact, rk45, dop853"),
     ({"channels": ["body.spin"]}, "unknown"),
@@ -327,8 +334,9 @@ def test_tire_force_balances_the_inertia_in_statics_and_dynamics():
 def test_bad_input(kwargs, match):
     sys_, v = half_car_system()
     args = {"vehicle": v, "speed": 10.0, "duration": 1.0, "dt": 0.01, **kwargs}
+    road = args.pop("road", Road.flat())
     with pytest.raises(InputError, match=match):
-        simulate(sys_, Road.flat(), **args)
+        simulate(sys_, road, **args)
 
 
 def test_system_must_fit_the_vehicle():
@@ -361,9 +369,9 @@ def test_typed_channels_are_named_by_their_text_and_found_by_value():
 
     sys_, v = half_car_system()
     point = Channel.body(BodyPoint(0.5), "acc")
-    typed = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
+    typed = simulate(sys_, BUMP_LEFT, vehicle=v, speed=5.0, duration=0.1, dt=0.01,
                      channels=[point, Channel.dof("a1.z", "acc")])
-    named = simulate(sys_, BUMP_LEFT, vehicle=v, speed=10.0, duration=0.1, dt=0.01,
+    named = simulate(sys_, BUMP_LEFT, vehicle=v, speed=5.0, duration=0.1, dt=0.01,
                      channels=["body@x=0.5:acc", "a1.z:acc"])
     assert typed.channels == named.channels == ("body@x=0.5:acc", "a1.z:acc")
     assert np.array_equal(typed.channel(point), named.channel("body@x=0.5:acc"))

@@ -12,6 +12,7 @@ stderr, ``ridecomfort: warning: ...``, and do not change the status.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import sys
 import warnings
@@ -95,8 +96,23 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    shown = None
     try:
-        return int(args.run(args) or 0)
+        with contextlib.ExitStack() as stack:
+            if getattr(args, "max_memory", None) is not None:
+                from ..dynamics.resources import memory_budget, parse_size
+
+                stack.enter_context(memory_budget(parse_size(args.max_memory)))
+            if _is_terminal(sys.stderr):
+                from ..dynamics.resources import TerminalProgress, reporting
+
+                shown = TerminalProgress(sys.stderr)
+                stack.enter_context(reporting(shown))
+            try:
+                return int(args.run(args) or 0)
+            finally:
+                if shown is not None:
+                    shown.close()
     except ComputationError as exc:
         print(f"ridecomfort: internal error: {_one_line(exc)}", file=sys.stderr)
         return 1
@@ -110,12 +126,31 @@ def _run(args: argparse.Namespace) -> int:
         return 130
 
 
+def _is_terminal(stream) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError, OSError):
+        return False
+
+
+#: Problems of one error listed on its line; the rest are counted.
+MAX_PROBLEMS = 10
+#: Longest line of one problem, characters.
+MAX_PROBLEM_CHARS = 300
+
+
 def _one_line(exc: Exception) -> str:
+    """The error on one bounded line: the first problems and the count of the others."""
     lines = str(exc).splitlines() or [exc.__class__.__name__]
+    lines = [ln if len(ln) <= MAX_PROBLEM_CHARS else ln[:MAX_PROBLEM_CHARS - 3] + "..."
+             for ln in lines[:MAX_PROBLEMS + 1]] + lines[MAX_PROBLEMS + 1:]
     if len(lines) == 1:
         return lines[0]
+    listed = lines[1:MAX_PROBLEMS]
+    rest = len(lines) - 1 - len(listed)
+    tail = f"; and {rest} more" if rest else ""
     return (f"{lines[0]} (and {len(lines) - 1} more problem{'s' if len(lines) > 2 else ''}: "
-            + "; ".join(lines[1:]) + ")")
+            + "; ".join(listed) + tail + ")")
 
 
 #: Warnings for developers, not for the user of the command line.

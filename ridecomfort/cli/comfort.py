@@ -4,16 +4,23 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 
 from .common import (
     add_format_argument,
+    add_memory_argument,
+    add_plot_argument,
     add_vehicle_arguments,
+    check_finite,
     formatter,
     load_vehicle,
+    nonempty,
     print_json,
     pyplot,
     require_matplotlib,
     save_figure,
+    with_unit,
+    write_csv,
 )
 
 _EPILOG = """\
@@ -41,6 +48,13 @@ the body CG):
 
 speeds (--speed): V, or START:STOP:STEP (a sweep, STOP included), or V1,V2,...
 
+plausible ranges: {ranges}; the time method's
+samples are refused up front when their memory estimate exceeds the budget
+(--max-memory).  A wheel whose total tire force (static load + dynamic)
+goes below zero in the time method is named in a warning (lift-off).
+
+--output FILE.csv: one row per point, axis and speed, units in the header.
+
 roads (--road SHAPE:name=value,...):
 {roads}
 
@@ -61,48 +75,59 @@ MAX_SPEEDS = 200
 
 def register(subparsers) -> None:
     from ..comfort import DURATION, TIME_STEP
+    from ..dynamics import limits
     from .points import AT_HELP
     from .roadspec import road_help
 
+    ranges = (f"--speed {limits.SPEED.text()}, --duration {limits.DURATION.text()}, "
+              f"--settle {limits.SETTLE.text()},\n--dt {limits.STEP.low:g} to 0.005 s (2.5 "
+              "samples per period of 80 Hz) and fine enough for the road")
     parser = subparsers.add_parser(
         "comfort", help="ISO 2631-1 comfort (a_w, VDV, crest factor, Annex C) on a road",
         description="ISO 2631-1 ride comfort at the seats and chosen body points of a "
         "vehicle driving over a road: exactly in the frequency domain on an ISO 8608 "
         "random road, or from a simulated time history.",
-        epilog=_EPILOG.format(roads=road_help(), points=AT_HELP), formatter_class=formatter())
+        epilog=_EPILOG.format(roads=road_help(), points=AT_HELP, ranges=ranges),
+        formatter_class=formatter())
     add_vehicle_arguments(parser)
     parser.add_argument("--road", action="append", required=True, metavar="SPEC",
                         help="road, e.g. iso8608:class=C or bump:height=0.05,length=0.5 "
                         "(repeatable: profiles add up; time method then)")
     parser.add_argument("--speed", required=True, metavar="V",
-                        help="speed in m/s (> 0), or a sweep START:STOP:STEP or V1,V2,...")
+                        help=f"speed in m/s ({limits.SPEED.text()}), or a sweep "
+                        "START:STOP:STEP or V1,V2,...")
     parser.add_argument("--at", action="append", metavar="POINT",
                         help="where: a1, 'driver seat', body, body@x=1.2,y=0.4 (repeatable)")
     parser.add_argument("--rotational", action="store_true",
                         help="also roll and pitch at the seats (We, k = 0.63, 0.40 m/rad)")
-    parser.add_argument("--duration", type=float, default=DURATION, metavar="T",
+    parser.add_argument("--duration", default=DURATION, metavar="T",
                         help="exposure for the VDV, and the record length of the time method, "
-                        f"s (default {DURATION:g})")
+                        f"s (default {DURATION:g}; {limits.DURATION.text()})")
     parser.add_argument("--method", choices=("frequency", "time"),
                         help="frequency (exact, random roads; default there) or time "
                         "(simulation; default on other roads)")
-    parser.add_argument("--dt", type=float, default=TIME_STEP, metavar="DT",
-                        help=f"time method: sample interval, s (default {TIME_STEP:g})")
-    parser.add_argument("--settle", type=float, metavar="S",
+    parser.add_argument("--dt", metavar="DT",
+                        help=f"time method: sample interval, s (default {TIME_STEP:g}, finer "
+                        "when the road needs it; at most 0.005)")
+    parser.add_argument("--settle", metavar="S",
                         help="time method: simulated time dropped before the record, s "
                         "(default: until the start transient has decayed 1000-fold on a "
                         "stationary road, 0 on a bump, pothole, ramp or measured road)")
     parser.add_argument("--integrator", choices=("exact", "rk45", "dop853"), default="exact",
                         help="time method: simulate's method (default exact)")
     add_format_argument(parser, ("text", "json"))
-    parser.add_argument("--plot", metavar="PNG",
-                        help="write a figure: weighted PSD (frequency), weighted acceleration "
-                        "(time) or a_w against speed (sweep); needs matplotlib")
+    parser.add_argument("--output", metavar="CSV", type=nonempty,
+                        help="also write the figures as CSV, one row per point, axis and "
+                        "speed, units in the header")
+    add_plot_argument(parser, "a figure: weighted PSD (frequency), weighted acceleration "
+                      "(time) or a_w against speed (sweep)")
+    add_memory_argument(parser)
     parser.set_defaults(run=run)
 
 
 def parse_speeds(text: str) -> list[float]:
     """``V``, ``START:STOP:STEP`` (STOP included when on the grid) or ``V1,V2,...``, m/s."""
+    from ..dynamics.limits import SPEED
     from ..exceptions import InputError
     from ..model.validate import finite
 
@@ -110,6 +135,9 @@ def parse_speeds(text: str) -> list[float]:
 
     def number(part: str, what: str) -> float:
         return finite(f"--speed: {what}", part.strip(), unit="m/s")
+
+    def speed(v: float) -> float:
+        return SPEED.check("--speed", v)
 
     if ":" in raw:
         parts = raw.split(":")
@@ -123,32 +151,55 @@ def parse_speeds(text: str) -> list[float]:
             raise InputError(f"--speed: STEP must be > 0 (m/s), got {step:g}")
         if stop < start:
             raise InputError(f"--speed: STOP must be >= START = {start:g}, got {stop:g}")
+        speed(start)
+        speed(stop)
         count = math.floor((stop - start) / step + 1e-9) + 1
         if count > MAX_SPEEDS:
-            raise InputError(f"--speed: the sweep has {count} speeds, more than {MAX_SPEEDS}")
+            raise InputError(f"--speed: the sweep has {count:.3g} speeds, more than "
+                             f"{MAX_SPEEDS}")
         return [start + k * step for k in range(count)]
     speeds = [number(p, "a speed") for p in raw.split(",")]
     for v in speeds:
         if v <= 0:
             raise InputError(f"--speed: must be > 0 (m/s), got {v:g}")
+        speed(v)
     if len(speeds) > MAX_SPEEDS:
         raise InputError(f"--speed: {len(speeds)} speeds, more than {MAX_SPEEDS}")
     return speeds
 
 
 def _check(args: argparse.Namespace) -> None:
+    """The options' plausible ranges, before anything is computed."""
+    from ..comfort.time_domain import check_time_step
+    from ..dynamics.limits import DURATION, SETTLE
+
+    args.duration = DURATION.check("--duration", args.duration)
+    if args.dt is not None:
+        args.dt = check_time_step(args.dt, where="--dt")
+    if args.settle is not None:
+        args.settle = SETTLE.check("--settle", args.settle)
+    if args.plot is not None:
+        require_matplotlib(args.plot)
+
+
+def _check_time_method(args, system, road, speeds, points) -> float | None:
+    """The time method's dt per speed checked for the road, the samples for the budget."""
+    from ..comfort.points import report_channels
+    from ..comfort.time_domain import record_step
+    from ..dynamics.simulate import check_memory
     from ..exceptions import InputError
 
-    if not (math.isfinite(args.duration) and args.duration > 0):
-        raise InputError(f"--duration: must be a finite number > 0 (s), got {args.duration:g}")
-    if not (math.isfinite(args.dt) and args.dt > 0):
-        raise InputError(f"--dt: must be a finite number > 0 (s), got {args.dt:g}")
-    if args.settle is not None and not (math.isfinite(args.settle) and args.settle >= 0):
-        raise InputError(f"--settle: must be a finite number >= 0 (s), got {args.settle:g}")
-    if args.plot:
-        require_matplotlib()
-
-
+    steps = [record_step(road, v, args.dt, where="--dt") for v in speeds]
+    step = min(steps)
+    if step > args.duration:
+        raise InputError(f"--dt: must be <= --duration = {args.duration:g} s, got {step:g}")
+    settle = args.settle or 0.0
+    samples = (args.duration + settle) / step + 1
+    channels = len(report_channels(points)[0])
+    check_memory(samples, system=system, n_channels=channels + len(system.inputs),
+                 method=args.integrator, names=("--duration", "--dt"),
+                 extra=64.0 * channels * samples * len(speeds))
+    return args.dt
 
 
 def run(args: argparse.Namespace) -> int:
@@ -166,32 +217,62 @@ def run(args: argparse.Namespace) -> int:
     if method == "frequency" and road.spectrum is None:
         raise InputError("--method frequency: needs one random road (--road iso8608:...); a "
                          "deterministic or combined road has no PSD, use --method time")
-    if method == "time" and args.dt > args.duration:
-        raise InputError(f"--dt: must be <= --duration = {args.duration:g} s, got {args.dt:g}")
     points = parse_points(args.at, vehicle, rotational=args.rotational)
     system = assemble(vehicle)
     options = {}
     if method == "time":
-        options = {"dt": args.dt, "settle": args.settle, "integrator": args.integrator}
+        dt = _check_time_method(args, system, road, speeds, points)
+        options = {"dt": dt, "settle": args.settle, "integrator": args.integrator}
     if len(speeds) == 1 and ":" not in args.speed:
         report = comfort_report(system, road, vehicle=vehicle, speed=speeds[0], method=method,
                                 duration=args.duration, points=points, **options)
-        out = report_json(report)
-        if args.plot:
+        out = check_finite(report_json(report))
+        if args.plot is not None:
             _plot_report(args.plot, report)
         text = format_report(out)
     else:
         sweep = speed_sweep(system, road, vehicle=vehicle, speeds=speeds, method=method,
                             duration=args.duration, points=points, **options)
-        out = sweep_json(sweep)
-        if args.plot:
+        out = check_finite(sweep_json(sweep))
+        if args.plot is not None:
             _plot_sweep(args.plot, out)
         text = format_sweep(out)
+    if args.output is not None:
+        header, rows = csv_rows(out)
+        write_csv(args.output, header, rows)
+        print(f"ridecomfort: wrote {len(rows)} rows to {args.output}", file=sys.stderr)
     if args.format == "json":
         print_json(out)
     else:
         print(text)
     return 0
+
+
+def csv_rows(out: dict) -> tuple[list[str], list[list]]:
+    """The figures of a report or sweep (their JSON form) as CSV: header with units, rows."""
+    sweep = out["kind"] == "sweep"
+    speeds = out["speeds_m_s"] if sweep else [out["speed_m_s"]]
+    header = [with_unit("speed", "m/s"), "point", "axis", "weighting", "unit",
+              with_unit("a_w", "unit"), with_unit("vdv", "unit s^0.25"),
+              with_unit("mtvv", "unit"), "crest_factor", with_unit("factor", "1 or m/rad"),
+              with_unit("a_v", "m/s²"), "comfort"]
+    rows = []
+    for i, v in enumerate(speeds):
+        for p in out["points"]:
+            for a in p["axes"]:
+                def pick(x, i=i):
+                    return x[i] if sweep else x
+
+                rows.append([v, p["name"], a["axis"], a["weighting"], a["unit"],
+                             _cell(pick(a["a_w"])),
+                             _cell(pick(a["vdv"])), _cell(pick(a["mtvv"])),
+                             _cell(pick(a["crest_factor"])), a["factor"],
+                             _cell(pick(p["a_v"])), "; ".join(pick(p["reactions"]))])
+    return header, rows
+
+
+def _cell(x) -> str:
+    return "" if x is None else f"{x:.10g}"
 
 
 # --------------------------------------------------------------------------- JSON
@@ -233,7 +314,8 @@ def report_json(report) -> dict:
                   "integrator": r.integrator}
     return {"kind": "report", "vehicle": report.vehicle, "road": report.road,
             "method": report.method, "speed_m_s": report.speed, "duration_s": report.duration,
-            "grid": grid, "record": record, "points": points}
+            "grid": grid, "record": record, "points": points,
+            "lift_off": None if report.lift_off is None else dict(report.lift_off)}
 
 
 def sweep_json(sweep) -> dict:
@@ -254,7 +336,9 @@ def sweep_json(sweep) -> dict:
                        "reactions": [list(q.reactions) for q in per], "axes": axes})
     return {"kind": "sweep", "vehicle": first.vehicle, "road": first.road,
             "method": first.method, "duration_s": first.duration,
-            "speeds_m_s": [float(v) for v in sweep.speeds], "points": points}
+            "speeds_m_s": [float(v) for v in sweep.speeds], "points": points,
+            "lift_off": [None if r.lift_off is None else dict(r.lift_off)
+                         for r in sweep.reports]}
 
 
 # --------------------------------------------------------------------------- text
@@ -333,6 +417,9 @@ def format_report(out: dict) -> str:
                 if a["additional_methods"]:
                     lines.append(f"{p['name']} {a['axis']}: additional methods advised (ISO "
                                  f"2631-1 6.3.3): {'; '.join(a['additional_methods'])}")
+    if out.get("lift_off"):
+        lines.append("lift-off (total tire force below zero): " + ", ".join(
+            f"{w} at t = {t:.4g} s" for w, t in out["lift_off"].items()))
     return "\n".join(lines)
 
 

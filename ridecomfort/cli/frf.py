@@ -3,17 +3,23 @@
 from __future__ import annotations
 
 import argparse
-import math
+import sys
 
 from .common import (
     add_format_argument,
+    add_memory_argument,
+    add_plot_argument,
     add_vehicle_arguments,
+    check_finite,
     formatter,
     load_vehicle,
+    nonempty,
     print_json,
     pyplot,
     require_matplotlib,
     save_figure,
+    with_unit,
+    write_csv,
 )
 
 _EPILOG = """\
@@ -23,7 +29,14 @@ wheelbase filter: every axle sees the same profile (x_front - x_j)/v later.
 acceleration); --track picks the profile under both tracks (default), or one
 track with the other flat.  With --road-class the r.m.s. of each channel to
 an ISO 8608 road over [fmin, fmax] is added (left/right coherence per
---tracks, integrated on a fine linear grid).
+--tracks; Simpson's rule in ln f, doubled until it changes by less than
+1e-6).  The peak is the true peak of |H|, refined between the grid points
+(a parabola in ln f, then |H| itself maximised); a peak at an end of the band
+is marked as such.  The plot's phase is unwrapped.
+
+--output FILE.csv: f, then |H| and the phase of each channel, units in the
+header.  Plausible ranges: {ranges}; the points are refused up front
+when their memory estimate exceeds the budget (--max-memory).
 
 channels:
 {channels}
@@ -39,30 +52,34 @@ examples:
 
 _WHERE = {"both": "both tracks", "left": "the left track", "right": "the right track"}
 
-#: Points of the linear grid the r.m.s. is integrated on.
-RMS_POINTS = 8001
+#: Convergence of the --road-class r.m.s. (largest relative change of a mean square).
+RMS_RTOL = 1e-6
 
 
 def register(subparsers) -> None:
     from ..dynamics.channels import channel_help
+    from ..dynamics.limits import FREQUENCY, POINTS, SPEED
 
+    ranges = (f"--speed {SPEED.text()}, --fmin and --fmax {FREQUENCY.text()},\n--points "
+              f"{POINTS.text()}")
     parser = subparsers.add_parser(
         "frf", help="frequency response from the road to a channel at a speed",
         description="Frequency response (magnitude and phase) from the road profile to an "
         "output channel of a vehicle at speed V, wheelbase filter included.",
-        epilog=_EPILOG.format(channels=channel_help()), formatter_class=formatter())
+        epilog=_EPILOG.format(channels=channel_help(), ranges=ranges),
+        formatter_class=formatter())
     add_vehicle_arguments(parser)
     parser.add_argument("--output-channel", action="append", metavar="NAME", dest="channels",
                         help="output channel (repeatable; default body.z), e.g. body.z, "
                         "body.pitch:acc, a1.z:acc, w1L:travel")
-    parser.add_argument("--speed", type=float, required=True, metavar="V",
-                        help="vehicle speed, m/s (> 0)")
-    parser.add_argument("--fmin", type=float, default=0.5, metavar="HZ",
-                        help="lowest frequency, Hz (default 0.5)")
-    parser.add_argument("--fmax", type=float, default=50.0, metavar="HZ",
+    parser.add_argument("--speed", required=True, metavar="V",
+                        help=f"vehicle speed, m/s ({SPEED.text()})")
+    parser.add_argument("--fmin", default=0.5, metavar="HZ",
+                        help=f"lowest frequency, Hz (default 0.5; {FREQUENCY.text()})")
+    parser.add_argument("--fmax", default=50.0, metavar="HZ",
                         help="highest frequency, Hz (default 50)")
-    parser.add_argument("--points", type=int, default=200, metavar="N",
-                        help="number of log-spaced frequencies (default 200)")
+    parser.add_argument("--points", default=200, metavar="N",
+                        help=f"number of log-spaced frequencies (default 200; {POINTS.text()})")
     parser.add_argument("--track", choices=("both", "left", "right"), default="both",
                         help="where the profile is: under both tracks (default) or one")
     parser.add_argument("--road-class", metavar="CLASS",
@@ -71,32 +88,33 @@ def register(subparsers) -> None:
                         default="isotropic",
                         help="left/right relation of the ISO 8608 road (default isotropic)")
     add_format_argument(parser, ("text", "json"))
-    parser.add_argument("--plot", metavar="PNG", help="write a magnitude/phase figure "
-                        "(needs matplotlib: pip install 'ridecomfort[plot]')")
+    parser.add_argument("--output", metavar="CSV", type=nonempty,
+                        help="also write the response as CSV, units in the header")
+    add_plot_argument(parser, "a magnitude/phase figure")
+    add_memory_argument(parser)
     parser.set_defaults(run=run)
 
 
 def _check(args: argparse.Namespace) -> None:
+    """The options' plausible ranges, before anything is computed."""
+    from ..dynamics.limits import FREQUENCY, POINTS, SPEED
     from ..exceptions import InputError
 
-    if not (math.isfinite(args.speed) and args.speed > 0):
-        raise InputError(f"--speed: must be a finite number > 0 (m/s), got {args.speed}")
-    if not (math.isfinite(args.fmin) and args.fmin > 0):
-        raise InputError(f"--fmin: must be a finite number > 0 (Hz), got {args.fmin}")
-    if not math.isfinite(args.fmax):
-        raise InputError(f"--fmax: must be a finite number (Hz), got {args.fmax}")
+    args.speed = SPEED.check("--speed", args.speed)
+    args.fmax = FREQUENCY.check("--fmax", args.fmax)
+    args.fmin = FREQUENCY.check("--fmin", args.fmin)
     if args.fmin >= args.fmax:
-        raise InputError(f"--fmin: must be < --fmax, got --fmin {args.fmin} --fmax {args.fmax}")
-    if args.points < 2:
-        raise InputError(f"--points: must be >= 2, got {args.points}")
+        raise InputError(f"--fmin: must be < --fmax, got --fmin {args.fmin:g} --fmax "
+                         f"{args.fmax:g}")
+    args.points = POINTS.check("--points", args.points)
     if args.road_class is not None:
         from ..road import ISO8608_CLASSES
 
         if args.road_class.strip().upper() not in ISO8608_CLASSES:
             raise InputError(f"--road-class: expected one of {', '.join(ISO8608_CLASSES)}, "
                              f"got {args.road_class!r}")
-    if args.plot:
-        require_matplotlib()
+    if args.plot is not None:
+        require_matplotlib(args.plot)
 
 
 def _per_metre(unit: str) -> str:
@@ -109,7 +127,9 @@ def run(args: argparse.Namespace) -> int:
     import numpy as np
 
     from ..derive.assembly import assemble
-    from ..dynamics.frequency import frequency_grid, iso8608_response, road_frequency_response
+    from ..dynamics.figures import band_rms, refine_peak
+    from ..dynamics.frequency import frequency_grid, road_frequency_response
+    from ..dynamics.resources import frequency_bytes, require
 
     _check(args)
     vehicle = load_vehicle(args)
@@ -120,16 +140,24 @@ def run(args: argparse.Namespace) -> int:
                          f"of both); expected 'both', got {args.track!r}")
     system = assemble(vehicle)
     channels = args.channels or ["body.z"]
+    require(frequency_bytes(args.points, n_dof=len(system.dof), n_inputs=len(system.inputs),
+                            n_outputs=len(channels)),
+            what=f"{args.points} frequencies of {len(channels)} channel(s)", option="--points",
+            remedy="fewer --points or --output-channel")
     freqs = frequency_grid(args.fmin, args.fmax, args.points)
-    fr = road_frequency_response(system, freqs, speed=args.speed, outputs=channels,
-                                 tracks=args.track)
+
+    def response(f):
+        return road_frequency_response(system, f, speed=args.speed, outputs=channels,
+                                       tracks=args.track)
+
+    fr = response(freqs)
     H = fr.H[:, :, 0]
     mag, phase = np.abs(H), np.degrees(np.angle(H))
     rms = None
     if args.road_class is not None:
-        fine = frequency_grid(args.fmin, args.fmax, RMS_POINTS, spacing="linear")
-        rms = iso8608_response(system, fine, speed=args.speed, road_class=args.road_class,
-                               tracks=args.tracks, outputs=channels)
+        rms = band_rms(system, args.fmin, args.fmax, speed=args.speed,
+                       road_class=args.road_class, tracks=args.tracks, outputs=channels,
+                       rtol=RMS_RTOL)
 
     out = {
         "vehicle": vehicle.name,
@@ -139,20 +167,27 @@ def run(args: argparse.Namespace) -> int:
         "channels": [],
     }
     for k, name in enumerate(fr.outputs):
-        peak = int(np.argmax(mag[:, k]))
+        peak = refine_peak(lambda f, k=k: np.abs(response(f).H[:, k, 0]), freqs, mag[:, k])
         entry = {"name": name, "unit": _per_metre(fr.units[k]),
                  "magnitude": mag[:, k].tolist(), "phase_deg": phase[:, k].tolist(),
-                 "peak": {"frequency_hz": float(freqs[peak]), "magnitude": float(mag[peak, k])}}
+                 "peak": peak.to_dict()}
         if rms is not None:
             entry["rms"] = float(rms.rms[k])
             entry["rms_unit"] = fr.units[k]
         out["channels"].append(entry)
     if rms is not None:
         out["road"] = {"iso8608_class": args.road_class.strip().upper(), "tracks": args.tracks,
-                       "rms_band_hz": [args.fmin, args.fmax]}
-    if args.plot:
+                       "rms_band_hz": [args.fmin, args.fmax],
+                       "rms_rule": "composite Simpson in ln f",
+                       "rms_points_per_decade": rms.points_per_decade,
+                       "rms_rel_change": rms.rel_change}
+    check_finite(out)
+    if args.plot is not None:
         _plot(args.plot, freqs, out["channels"], title=f"{vehicle.name or 'vehicle'} at "
               f"{args.speed:g} m/s, road under {_WHERE[args.track]}")
+    if args.output is not None:
+        write_csv(args.output, *csv_table(out))
+        print(f"ridecomfort: wrote {len(freqs)} frequencies to {args.output}", file=sys.stderr)
     if args.format == "json":
         print_json(out)
     else:
@@ -181,8 +216,9 @@ def format_text(out: dict) -> str:
     lines.append("")
     for c in chans:
         p = c["peak"]
+        where = (" (at the band's end: the peak may lie outside it)" if p["at_edge"] else "")
         text = (f"{c['name']}: peak |H| {p['magnitude']:.5g} {c['unit']} at "
-                f"{p['frequency_hz']:.4g} Hz")
+                f"{p['frequency_hz']:.4g} Hz{where}")
         if "rms" in c:
             road = out["road"]
             text += (f"; r.m.s. {c['rms']:.4g} {c['rms_unit']} on an ISO 8608 class "
@@ -192,18 +228,31 @@ def format_text(out: dict) -> str:
     return "\n".join(lines)
 
 
+def csv_table(out: dict) -> tuple[list[str], list[list[float]]]:
+    """The response as CSV: ``f [Hz]``, then ``|name| [unit]`` and ``name:phase [deg]``."""
+    header = [with_unit("f", "Hz")]
+    for c in out["channels"]:
+        header += [with_unit(f"|{c['name']}|", c["unit"]), with_unit(f"{c['name']}:phase", "deg")]
+    rows = [[f] + [x for c in out["channels"] for x in (c["magnitude"][i], c["phase_deg"][i])]
+            for i, f in enumerate(out["frequency_hz"])]
+    return header, rows
+
+
 def _plot(path: str, freqs, chans, *, title: str) -> None:
+    """Magnitude (log-log) and phase, unwrapped (no jumps of 360 degrees), against frequency."""
+    import numpy as np
+
     plt = pyplot()
     fig, (ax_m, ax_p) = plt.subplots(2, 1, sharex=True, figsize=(7.0, 6.0))
     for c in chans:
         ax_m.loglog(freqs, c["magnitude"], label=f"{c['name']} [{c['unit']}]")
-        ax_p.semilogx(freqs, c["phase_deg"], label=c["name"])
+        ax_p.semilogx(freqs, np.degrees(np.unwrap(np.radians(c["phase_deg"]))), label=c["name"])
+        ax_m.plot([c["peak"]["frequency_hz"]], [c["peak"]["magnitude"]], "v", color="grey")
     ax_m.set_ylabel("|H|")
     ax_m.set_title(title)
     ax_m.grid(True, which="both", alpha=0.3)
     ax_m.legend()
-    ax_p.set_ylabel("phase [deg]")
+    ax_p.set_ylabel("phase, unwrapped [deg]")
     ax_p.set_xlabel("frequency [Hz]")
-    ax_p.set_ylim(-180, 180)
     ax_p.grid(True, which="both", alpha=0.3)
     save_figure(fig, path)

@@ -6,7 +6,6 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..exceptions import InputError
-from ..model.validate import finite
 from ..road import (
     DEFAULT_TRACK_WIDTH,
     ISO8608_BAND,
@@ -24,44 +23,57 @@ from ..road import (
     read_profile_csv,
     track_width,
 )
+from ..road.limits import (
+    HEIGHT,
+    LENGTH,
+    LINES,
+    SEED,
+    SIGNED_HEIGHT,
+    SPATIAL_FREQUENCY,
+    START,
+    TRACK_WIDTH,
+    Count,
+    Limit,
+)
 
 __all__ = ["ROAD_SHAPES", "parse_road", "parse_roads", "road_help"]
 
-# parameter kinds: "pos" number > 0, "num" any finite number, "nonneg" >= 0,
-# "int" whole number >= 0, "posint" >= 1, "class", "track", "tracks", "interp", "path"
-_P = tuple[str, Any]  # (kind, default); default _REQUIRED for required
+# a parameter's kind: a Limit or Count of ridecomfort.road.limits (a number in its
+# plausible range), or "class", "track", "tracks", "interp", "path"
+_P = tuple[Any, Any]  # (kind, default); default _REQUIRED for required
 _REQUIRED = object()
 
 #: Shape -> {parameter: (kind, default)} for :func:`parse_road`.
 ROAD_SHAPES: Mapping[str, Mapping[str, _P]] = {
-    "bump": {"height": ("pos", _REQUIRED), "length": ("pos", _REQUIRED),
-             "start": ("num", 0.0), "track": ("track", "both")},
-    "pothole": {"depth": ("pos", _REQUIRED), "length": ("pos", _REQUIRED),
-                "start": ("num", 0.0), "track": ("track", "both")},
-    "sine": {"amplitude": ("pos", _REQUIRED), "wavelength": ("pos", _REQUIRED),
-             "start": ("num", 0.0), "track": ("track", "both")},
-    "ramp": {"height": ("num", _REQUIRED), "length": ("pos", _REQUIRED),
-             "start": ("num", 0.0), "track": ("track", "both")},
-    "iso8608": {"class": ("class", _REQUIRED), "seed": ("int", 0),
-                "tracks": ("tracks", "isotropic"), "track_width": ("pos", None),
-                "n_min": ("pos", ISO8608_BAND[0]), "n_max": ("pos", ISO8608_BAND[1]),
-                "lines": ("posint", ISO8608_LINES), "track": ("track", "both")},
+    "bump": {"height": (HEIGHT, _REQUIRED), "length": (LENGTH, _REQUIRED),
+             "start": (START, 0.0), "track": ("track", "both")},
+    "pothole": {"depth": (HEIGHT, _REQUIRED), "length": (LENGTH, _REQUIRED),
+                "start": (START, 0.0), "track": ("track", "both")},
+    "sine": {"amplitude": (HEIGHT, _REQUIRED), "wavelength": (LENGTH, _REQUIRED),
+             "start": (START, 0.0), "track": ("track", "both")},
+    "ramp": {"height": (SIGNED_HEIGHT, _REQUIRED), "length": (LENGTH, _REQUIRED),
+             "start": (START, 0.0), "track": ("track", "both")},
+    "iso8608": {"class": ("class", _REQUIRED), "seed": (SEED, 0),
+                "tracks": ("tracks", "isotropic"), "track_width": (TRACK_WIDTH, None),
+                "n_min": (SPATIAL_FREQUENCY, ISO8608_BAND[0]),
+                "n_max": (SPATIAL_FREQUENCY, ISO8608_BAND[1]),
+                "lines": (LINES, ISO8608_LINES), "track": ("track", "both")},
     "csv": {"file": ("path", _REQUIRED), "interp": ("interp", "linear"),
             "track": ("track", "both")},
     "flat": {},
 }
 
-_UNITS = {"height": "m", "depth": "m", "length": "m", "start": "m", "amplitude": "m",
-          "wavelength": "m", "track_width": "m", "n_min": "cycles/m", "n_max": "cycles/m"}
-
 
 def road_help() -> str:
-    """The accepted shapes and parameters, for ``--help``."""
+    """The accepted shapes and parameters, for ``--help``; then the plausible ranges."""
     lines = []
+    ranges: dict[str, Any] = {}
     for shape, params in ROAD_SHAPES.items():
         parts = []
-        for name, (_kind, default) in params.items():
-            unit = f" {_UNITS[name]}" if name in _UNITS else ""
+        for name, (kind, default) in params.items():
+            unit = f" {kind.unit}" if isinstance(kind, Limit) and kind.unit else ""
+            if not isinstance(kind, str):
+                ranges.setdefault(kind, None)
             if default is _REQUIRED:
                 parts.append(f"{name}{unit}")
             elif default is None:
@@ -69,27 +81,16 @@ def road_help() -> str:
             else:
                 parts.append(f"[{name}={default}]")
         lines.append(f"  {shape}:{','.join(parts)}" if parts else f"  {shape}")
+    width = max(len(k.name) for k in ranges)
+    lines.append("  plausible ranges:")
+    lines += [f"    {k.name:<{width}}  {k.text()}" for k in ranges]
     return "\n".join(lines)
 
 
-def _value(shape: str, name: str, kind: str, text: str) -> Any:
+def _value(shape: str, name: str, kind: Any, text: str) -> Any:
     where = f"--road {shape}: {name}"
-    if kind in ("pos", "num", "nonneg"):
-        v = finite(f"{where}:", text)
-        if kind == "pos" and not v > 0:
-            raise InputError(f"{where}: must be > 0, got {text!r}")
-        if kind == "nonneg" and not v >= 0:
-            raise InputError(f"{where}: must be >= 0, got {text!r}")
-        return v
-    if kind in ("int", "posint"):
-        try:
-            v = int(text)
-        except ValueError:
-            raise InputError(f"{where}: must be a whole number, got {text!r}") from None
-        low = 1 if kind == "posint" else 0
-        if v < low:
-            raise InputError(f"{where}: must be >= {low}, got {text!r}")
-        return v
+    if isinstance(kind, Limit | Count):
+        return kind.check(where, text)
     choices = {"class": tuple(ISO8608_CLASSES), "track": TRACKS, "tracks": TRACK_MODES,
                "interp": ("linear", "cubic")}.get(kind)
     if choices is not None:

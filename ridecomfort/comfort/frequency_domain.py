@@ -27,14 +27,20 @@ the in-band mean square).  ``S_y`` is
 :func:`~ridecomfort.dynamics.frequency.spectral_factor`).
 
 Integration grid: composite Simpson's rule in ``u = ln f`` (the
-integrand ``|W|^2 S_y f``) on every segment between the band edges and
-the road's band edges (where ``S_y`` jumps), with
-``points_per_decade`` starting at :data:`GRID_START_PER_DECADE` (200)
-and doubled until the largest relative change of any ``a_w^2`` is below
-``rtol`` (:data:`GRID_RTOL`, 1e-6); the grid
+integrand ``|W|^2 S_y f``) between the band edges and the road's band
+edges (where ``S_y`` jumps), with ``points_per_decade`` starting at
+:data:`GRID_START_PER_DECADE` (200) and doubled until the largest
+relative change of any ``a_w^2`` is below ``rtol`` (:data:`GRID_RTOL`,
+1e-6; :func:`ridecomfort.dynamics.quadrature.log_simpson`); the grid
 used and the last change are kept in :class:`FrequencyGrid`.  Simpson's
 error falls 16-fold per doubling, so the last change bounds the error of
-the finer grid by about 1/15 of it.
+the finer grid by about 1/15 of it.  A segment that ends at an edge of the
+road's band stops :data:`EDGE_MARGIN` (1e-12, relative) short of it, so
+that the road's PSD, evaluated at ``n = f/v``, is never 0 at the end node
+by round-off (which made the rule first order and the refinement run to
+its limit at 19 of 399 speeds).  Should the limit
+(:data:`GRID_MAX_PER_DECADE`) still be reached, the report keeps the
+achieved change and a warning says so.
 
 VDV over a duration T: for a Gaussian stationary signal
 ``E[a_w^4] = 3 sigma^4`` and ``VDV^4 = int a_w^4 dt -> 3 a_w^4 T``, so
@@ -47,13 +53,15 @@ Crest factor and MTVV need a time history: not given (``nan``).
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
 
+from ..dynamics import limits
 from ..dynamics.channels import BodyPoint
-from ..exceptions import ComputationError, InputError
-from ..model.validate import positive
+from ..dynamics.quadrature import log_simpson
+from ..exceptions import ComputationError, InputError, RideComfortWarning
 from .points import ComfortPoint, MassPoint, report_channels, resolve_points
 from .results import (
     DURATION,
@@ -118,35 +126,21 @@ def _weighted_psd(system, vehicle, road, f, speed, channels, weightings) -> np.n
     return W2 * S
 
 
-def _segment_grid(a: float, b: float, ppd: int) -> tuple[np.ndarray, np.ndarray]:
-    """Frequencies and Simpson weights (for ``int g df``) of ``[a, b]`` uniform in ln f."""
-    n = max(2, 2 * math.ceil(0.5 * ppd * math.log10(b / a)))
-    u = np.linspace(math.log(a), math.log(b), n + 1)
-    h = (u[-1] - u[0]) / n
-    w = np.ones(n + 1)
-    w[1:-1:2] = 4.0
-    w[2:-1:2] = 2.0
-    f = np.exp(u)
-    f[0], f[-1] = a, b
-    return f, w * h / 3.0 * f
-
-
-def _grid(segments, ppd: int) -> tuple[np.ndarray, np.ndarray]:
-    fs, ws = [], []
-    for a, b in segments:
-        f, w = _segment_grid(a, b, ppd)
-        fs.append(f)
-        ws.append(w)
-    if not fs:
-        return np.zeros(0), np.zeros(0)
-    return np.concatenate(fs), np.concatenate(ws)
+#: Relative distance by which a segment that ends at an edge of the road's band
+#: stops short of it: the integrand is evaluated at ``n = f/v``, and ``(n_max v)/v``
+#: may round to one ulp above n_max, where the PSD is 0 (a jump at the very node
+#: Simpson's rule weights, which made its error first order).  The integral
+#: misses at most this fraction of a segment's width of a bounded integrand.
+EDGE_MARGIN = 1e-12
 
 
 def _road_band(road, speed: float) -> tuple[float, float]:
+    """The road's band in Hz, ``[n_min v, n_max v]``, just inside its edges (EDGE_MARGIN)."""
     spec = road.spectrum
     lo = getattr(spec, "n_min", None)
     hi = getattr(spec, "n_max", None)
-    return (lo * speed if lo else 0.0), (hi * speed if hi else math.inf)
+    return ((lo * speed * (1 + EDGE_MARGIN) if lo else 0.0),
+            (hi * speed * (1 - EDGE_MARGIN) if hi and math.isfinite(hi) else math.inf))
 
 
 def frequency_comfort(system, road, *, vehicle=None, speed: float, duration: float = DURATION,
@@ -180,7 +174,8 @@ def frequency_comfort(system, road, *, vehicle=None, speed: float, duration: flo
         Convergence of the grid refinement (largest relative change of an
         ``a_w^2`` between successive doublings).
     max_points_per_decade : int
-        Refinement limit; reaching it without convergence is an error.
+        Refinement limit; reaching it without convergence keeps the result
+        and warns with the achieved change (the error bound).
 
     Returns
     -------
@@ -190,57 +185,68 @@ def frequency_comfort(system, road, *, vehicle=None, speed: float, duration: flo
     Raises
     ------
     InputError
-        A road without a spectrum, a speed or duration that is not a finite
-        number > 0, a bad band or point.
+        A road without a spectrum, a speed or duration outside its plausible
+        range, a bad band or point; a road whose band does not meet `band`
+        at this speed (a_w would be 0 by construction).
     ComputationError
-        The integral did not converge within `max_points_per_decade`.
+        A result is not finite.
+
+    Warns
+    -----
+    RideComfortWarning
+        The grid reached `max_points_per_decade` before the change fell
+        below `rtol`; the report keeps the achieved change
+        (:attr:`FrequencyGrid.rel_change`, an error bound of about 1/15 of it).
     """
     vehicle = report_vehicle(system, vehicle)
     if getattr(road, "spectrum", None) is None:
         raise InputError("frequency method: needs a random road with a spectrum (iso8608); "
                          "a deterministic road has no PSD, use the time method")
-    v = positive("speed", speed)
-    T = positive("duration", duration)
+    v = limits.SPEED.check("speed", speed)
+    T = limits.DURATION.check("duration", duration)
     lo, hi = _band(band)
     system = report_system(system, vehicle)
     pts = resolve_points(vehicle, points)
     channels, weightings = report_channels(pts)
     r_lo, r_hi = _road_band(road, v)
     f_lo, f_hi = max(lo, r_lo), min(hi, r_hi)
-    inside = [(f_lo, f_hi)] if f_lo < f_hi else []
+    if not f_lo < f_hi:
+        raise InputError(f"speed: at {v:g} m/s the road's band ({r_lo:.3g}-{r_hi:.3g} Hz) does "
+                         f"not meet the band {lo:g}-{hi:g} Hz of the figures, so a_w would be 0 "
+                         f"by construction; use a higher speed or a road band that reaches it")
     outside = [(a, b) for a, b in ((r_lo, min(lo, r_hi)), (max(hi, r_lo), r_hi))
                if a < b and math.isfinite(b) and a > 0]
-    ppd, prev, change = GRID_START_PER_DECADE, None, math.inf
-    while True:
-        f, w = _grid(inside, ppd)
-        psd = _weighted_psd(system, vehicle, road, f, v, channels, weightings) if f.size else \
-            np.zeros((0, len(channels)))
-        ms = w @ psd if f.size else np.zeros(len(channels))
-        if prev is not None:
-            scale = max(float(np.max(ms)), 1e-300)
-            change = float(np.max(np.abs(ms - prev) / np.maximum(ms, 1e-12 * scale)))
-            if change < rtol:
-                break
-        if 2 * ppd > max_points_per_decade:
-            raise ComputationError(f"frequency method: the a_w integral did not converge to "
-                                   f"rtol={rtol:g} with {ppd} points per decade (last change "
-                                   f"{change:.3g})")
-        prev, ppd = ms, 2 * ppd
+
+    def integrand(f):
+        return _weighted_psd(system, vehicle, road, f, v, channels, weightings)
+
+    quad = log_simpson(integrand, [(f_lo, f_hi)], rtol=rtol, start=GRID_START_PER_DECADE,
+                       max_per_decade=max_points_per_decade, label="comfort integral")
+    ms, f, psd, ppd, change = quad.values, quad.freqs, quad.integrand, \
+        quad.points_per_decade, quad.rel_change
+    if not quad.converged:
+        warnings.warn(RideComfortWarning(
+            f"frequency method: the a_w integral changed by {change:.2g} on the last doubling "
+            f"at {ppd} points per decade (asked {rtol:g}); its error is about {change / 15:.1g} "
+            f"of a_w²"), stacklevel=2)
     oob = np.zeros(len(channels))
     if outside:
-        fo, wo = _grid(outside, ppd)
-        oob = wo @ _weighted_psd(system, vehicle, road, fo, v, channels, weightings)
+        oob = log_simpson(integrand, outside, rtol=math.inf, start=ppd,
+                          max_per_decade=ppd).values
     with np.errstate(divide="ignore", invalid="ignore"):
         out_frac = np.where(ms > 0, oob / np.where(ms > 0, ms, 1.0), 0.0)
+    if not (np.isfinite(ms).all() and np.isfinite(oob).all()):
+        raise ComputationError("frequency method: the a_w integral is not finite (on valid "
+                               "input; please report this with the vehicle and the road)")
     a_w = np.sqrt(np.clip(ms, 0.0, None))
-    Be = effective_bandwidth(f, psd) if f.size else np.full(len(channels), np.nan)
+    Be = effective_bandwidth(f, psd)
     units = channel_units(system, vehicle, channels)
     values = {}
     for k, ch in enumerate(channels):
         values[str(ch)] = dict(a_w=float(a_w[k]), vdv=gaussian_vdv(float(a_w[k]), T),
                           mtvv=math.nan, peak=math.nan, crest_factor=math.nan,
                           **statistical_errors(float(Be[k]), T))
-    edges = sorted({x for seg in inside + outside for x in seg})
+    edges = sorted({x for seg in [(f_lo, f_hi)] + outside for x in seg})
     grid = FrequencyGrid(band_hz=(f_lo, f_hi), breakpoints_hz=tuple(edges),
                          points_per_decade=ppd, points=int(f.size), rel_change=change,
                          out_of_band=tuple(float(x) for x in out_frac))

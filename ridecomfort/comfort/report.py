@@ -21,8 +21,9 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from ..dynamics.channels import BodyPoint
+from ..dynamics.limits import SPEED
+from ..dynamics.resources import progress
 from ..exceptions import InputError
-from ..model.validate import positive
 from .frequency_domain import frequency_comfort
 from .points import ComfortPoint, MassPoint, resolve_points
 from .results import DURATION, ComfortReport, SpeedSweep, report_system, report_vehicle
@@ -81,7 +82,7 @@ def speed_sweep(system, road, *, vehicle=None, speeds: Iterable[float], **option
     """
     vehicle = report_vehicle(system, vehicle)
     try:
-        vs = np.array([positive("speed", s) for s in speeds], dtype=float)
+        vs = np.array([SPEED.check("speed", s) for s in speeds], dtype=float)
     except TypeError:
         raise InputError(f"speeds: expected an iterable of speeds in m/s, got {speeds!r}") \
             from None
@@ -90,6 +91,9 @@ def speed_sweep(system, road, *, vehicle=None, speeds: Iterable[float], **option
     system = report_system(system, vehicle)
     points = options.pop("points", None)
     pts = resolve_points(vehicle, points)
-    reports = tuple(comfort_report(system, road, vehicle=vehicle, speed=float(s), points=pts,
-                                   **options) for s in vs)
-    return SpeedSweep(speeds=vs, reports=reports)
+    reports = []
+    for k, s in enumerate(vs):
+        reports.append(comfort_report(system, road, vehicle=vehicle, speed=float(s), points=pts,
+                                      **options))
+        progress(f"speed {k + 1} of {vs.size}", (k + 1) / vs.size)
+    return SpeedSweep(speeds=vs, reports=tuple(reports))

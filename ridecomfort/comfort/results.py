@@ -234,6 +234,14 @@ class ComfortReport:
         the frequency domain).
     weighted : ndarray, shape (n_channels, n_t), m/s²
         The weighted accelerations of the record.
+    lift_off : dict of str to float, or None
+        Time domain: every wheel whose total tire force (static load +
+        dynamic) went below zero in the simulated run, with the first time
+        it did (s from the start of the simulation); empty if none.  None in
+        the frequency domain (no time history).
+
+    ``print(report)`` shows the figures as a table (:meth:`table`); in
+    Jupyter the report displays as an HTML table.
     """
 
     method: str
@@ -249,6 +257,65 @@ class ComfortReport:
     weighted_psd: np.ndarray
     t: np.ndarray
     weighted: np.ndarray
+    lift_off: dict[str, float] | None = None
+
+    def table(self) -> list[dict[str, Any]]:
+        """One row per point and axis: ``point, axis, weighting, unit, a_w, vdv, mtvv,
+        crest_factor, a_v, reactions`` (a_v and reactions on a point's first row)."""
+        rows = []
+        for p in self.points:
+            for k, a in enumerate(p.axes):
+                rows.append({"point": p.point.name if k == 0 else "", "axis": a.axis,
+                             "weighting": a.weighting, "unit": a.unit, "a_w": a.a_w,
+                             "vdv": a.vdv, "mtvv": a.mtvv, "crest_factor": a.crest_factor,
+                             "a_v": p.a_v if k == 0 else math.nan,
+                             "reactions": ", ".join(p.reactions) if k == 0 else ""})
+        return rows
+
+    def _title(self) -> str:
+        how = "frequency domain" if self.method == "frequency" else "time domain"
+        return (f"ride comfort (ISO 2631-1) of {self.vehicle or 'vehicle'} at {self.speed:g} m/s "
+                f"on {self.road or 'the road'}, {how}, T = {self.duration:g} s")
+
+    def __str__(self) -> str:
+        def g(x: float) -> str:
+            return "-" if not math.isfinite(x) else f"{x:.4g}"
+
+        head = ("point", "axis", "weighting", "a_w", "VDV", "MTVV", "crest", "a_v", "comfort")
+        cells = [head] + [(r["point"], r["axis"], r["weighting"], f"{g(r['a_w'])} {r['unit']}",
+                           g(r["vdv"]), g(r["mtvv"]), g(r["crest_factor"]), g(r["a_v"]),
+                           r["reactions"]) for r in self.table()]
+        widths = [max(len(c[i]) for c in cells) for i in range(len(head))]
+        lines = [self._title()] + ["  " + "  ".join(c.ljust(w) for c, w in
+                                                  zip(row, widths, strict=True)).rstrip()
+                                   for row in cells]
+        if self.lift_off:
+            lines.append("lift-off: " + ", ".join(f"{w} at t = {t:.4g} s"
+                                                  for w, t in self.lift_off.items()))
+        return "\n".join(lines)
+
+    def __repr__(self) -> str:
+        figures = ", ".join(f"{p.point.name} a_v {p.a_v:.4g}" for p in self.points)
+        return f"<ComfortReport {self.method} at {self.speed:g} m/s: {figures}>"
+
+    def _repr_html_(self) -> str:
+        """The table of :meth:`table` as HTML (Jupyter)."""
+        import html
+
+        def g(x: float) -> str:
+            return "" if not math.isfinite(x) else f"{x:.4g}"
+
+        body = "".join(
+            "<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in (
+                r["point"], r["axis"], r["weighting"], f"{g(r['a_w'])} {r['unit']}", g(r["vdv"]),
+                g(r["mtvv"]), g(r["crest_factor"]), g(r["a_v"]), r["reactions"])) + "</tr>"
+            for r in self.table())
+        head = "".join(f"<th>{h}</th>" for h in ("point", "axis", "weighting", "a_w", "VDV",
+                                                   "MTVV", "crest", "a_v", "comfort (Annex C)"))
+        lift = (f"<p>lift-off: {html.escape(', '.join(self.lift_off))}</p>"
+                if self.lift_off else "")
+        return (f"<p>{html.escape(self._title())}</p><table><thead><tr>{head}</tr></thead>"
+                f"<tbody>{body}</tbody></table>{lift}")
 
     def point(self, name: Any) -> PointComfort:
         """The figures of one point by its name (``"a1"``, ``"body"``, ...) or its place.
@@ -277,6 +344,11 @@ class SpeedSweep:
 
     speeds: np.ndarray
     reports: tuple[ComfortReport, ...]
+
+    def __repr__(self) -> str:
+        return (f"<SpeedSweep {self.reports[0].method if self.reports else ''}: "
+                f"{len(self.reports)} speeds {self.speeds.min():g}-{self.speeds.max():g} m/s>"
+                if self.reports else "<SpeedSweep: no speeds>")
 
     def values(self, point: Any, field: str = "a_w", axis: str = "z") -> np.ndarray:
         """One figure of one point and axis against speed, shape (n_speeds,)."""

@@ -26,11 +26,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..dynamics import limits
 from ..dynamics.channels import BodyPoint
 from ..dynamics.statespace import state_form
-from ..exceptions import InputError, RideComfortError
+from ..exceptions import InputError, RideComfortError, RideComfortWarning
 from ..model.validate import positive
-from .frequency_domain import frequency_comfort
+from .frequency_domain import ISO2631_BAND_HZ, frequency_comfort
 from .metrics import MTVV_TAU, VibrationEvaluation, crest_factor, mtvv, vdv, weighted_rms
 from .points import ComfortPoint, MassPoint, report_channels, resolve_points
 from .results import (
@@ -39,7 +40,6 @@ from .results import (
     TimeRecord,
     channel_units,
     effective_bandwidth,
-    nonnegative,
     point_figures,
     report_system,
     report_vehicle,
@@ -47,13 +47,58 @@ from .results import (
 )
 from .weighting import WEIGHTINGS, apply_weighting
 
-__all__ = ["SETTLE_DECAY", "TIME_STEP", "settling_time", "time_comfort"]
+__all__ = ["SETTLE_DECAY", "TIME_STEP", "SAMPLES_PER_BAND_EDGE", "check_time_step",
+           "record_step", "settling_time", "time_comfort"]
 
 #: Relative amplitude the start transient decays to before a stationary record begins.
 SETTLE_DECAY = 1e-3
 #: Default sample interval of the simulated record, s (400 Hz: its Nyquist
 #: frequency, 200 Hz, is well above the 80 Hz of ISO 2631-1's band).
 TIME_STEP = 0.0025
+#: Samples per period of the highest frequency of ISO 2631-1's band (80 Hz) a record
+#: needs: fs >= 2.5 x 80 Hz = 200 Hz, a Nyquist frequency 25 % above the band.
+SAMPLES_PER_BAND_EDGE = 2.5
+
+
+def check_time_step(dt, *, where: str = "dt") -> float:
+    """A sample interval that resolves ISO 2631-1's band: ``1/dt >= 2.5 x 80 Hz``.
+
+    Raises
+    ------
+    InputError
+        ``"dt: must be <= 0.005 s to resolve ISO 2631-1's band up to 80 Hz (at least 2.5
+        samples per period), got 1"``; also a dt outside
+        :data:`ridecomfort.dynamics.limits.STEP`.
+    """
+    step = limits.STEP.check(where, dt)
+    largest = 1.0 / (SAMPLES_PER_BAND_EDGE * ISO2631_BAND_HZ[1])
+    if step > largest * (1 + 1e-12):
+        raise InputError(f"{where}: must be <= {largest:g} s to resolve ISO 2631-1's band up to "
+                         f"{ISO2631_BAND_HZ[1]:g} Hz (at least {SAMPLES_PER_BAND_EDGE:g} samples "
+                         f"per period), got {step:g}")
+    return step
+
+
+def record_step(road, speed: float, dt: float | None = None, *, where: str = "dt") -> float:
+    """The sample interval of a time-domain record: `dt` checked, or the default.
+
+    The default is :data:`TIME_STEP`, made finer where the road needs it: at
+    most the largest dt that samples the road's shortest feature 6 times
+    (:func:`ridecomfort.dynamics.simulate.check_sampling`), e.g. 0.00059 s
+    for the default ISO 8608 band at 100 m/s.  A given `dt` must resolve the
+    band (:func:`check_time_step`) and the road.
+    """
+    from ..dynamics.simulate import check_sampling, largest_step
+
+    if dt is None:
+        fine = largest_step(road, speed)
+        if fine >= TIME_STEP:
+            return TIME_STEP
+        unit = 10.0 ** (math.floor(math.log10(fine)) - 1)    # two significant digits, down
+        return math.floor(fine / unit) * unit
+    step = check_time_step(dt, where=where)
+    check_sampling(road, speed, step, where=where)
+    return step
 
 
 def _section_rate(f: float, q: float) -> float:
@@ -136,7 +181,7 @@ def _stationary_start(road, vehicle, speed: float) -> float | None:
 
 def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = DURATION,
                  points: Sequence[ComfortPoint | MassPoint | BodyPoint] | None = None,
-                 dt: float = TIME_STEP,
+                 dt: float | None = None,
                  settle: float | None = None, method: str = "exact") -> ComfortReport:
     """The comfort figures from a simulated time history (module docstring).
 
@@ -153,10 +198,12 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         T, the evaluated record (after `settle`).
     points : sequence of ComfortPoint, MassPoint or BodyPoint, optional
         Default :func:`~ridecomfort.comfort.points.comfort_points`.
-    dt : float, s
-        Sample interval of the simulation (default :data:`TIME_STEP`,
-        0.0025 s, 400 Hz: the Nyquist frequency 200 Hz is well above the
-        80 Hz of the band).
+    dt : float, s, optional
+        Sample interval of the simulation: at most 0.005 s (200 Hz,
+        :func:`check_time_step`) and fine enough for the road; default
+        :data:`TIME_STEP`, 0.0025 s (400 Hz: the Nyquist frequency 200 Hz is
+        well above the 80 Hz of the band), finer on a road that needs it
+        (:func:`record_step`).
     settle : float, s, optional
         Simulated time dropped before the record; default
         :func:`settling_time` (plus the arrival of a sine at the last axle)
@@ -169,16 +216,22 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
     ComfortReport
         ``method="time"``; on a random road also the Gaussian statistical
         error of a_w and VDV for the record length (from the weighted PSD of
-        the road's spectrum).
+        the road's spectrum); ``lift_off`` the wheels whose total tire force
+        went below zero in the simulated run (:attr:`Response.lift_off`).
+
+    Warns
+    -----
+    LiftOffWarning
+        As :func:`ridecomfort.dynamics.simulate.simulate`.
     """
     vehicle = report_vehicle(system, vehicle)
-    from ..dynamics.simulate import simulate
+    from ..dynamics.simulate import check_memory, simulate
 
-    v = positive("speed", speed)
-    T = positive("duration", duration)
-    step = positive("dt", dt)
+    v = limits.SPEED.check("speed", speed)
+    T = limits.DURATION.check("duration", duration)
+    step = record_step(road, v, dt)
     if step > T:
-        raise InputError(f"dt: must be <= duration = {T!r} s, got {dt!r}")
+        raise InputError(f"dt: must be <= duration = {T:g} s, got {step:g}")
     system = report_system(system, vehicle)
     pts = resolve_points(vehicle, points)
     channels, weightings = report_channels(pts)
@@ -188,10 +241,12 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         settle = 0.0 if start is None else start + settling_time(
             system, weightings=tuple(dict.fromkeys(weightings.values())))
     else:
-        settle = nonnegative("settle", settle, unit="s")
+        settle = limits.SETTLE.check("settle", settle)
     n0 = int(round(settle / step))
     n = int(round(T / step))
     settle = n0 * step
+    check_memory(n0 + n + 1, system=system, n_channels=len(channels) + len(system.inputs),
+                 method=method, extra=64.0 * len(channels) * (n0 + n))
     res = simulate(system, road, vehicle=vehicle, speed=v, duration=(n0 + n) * step, dt=step,
                    method=method, channels=channels)
     fs = 1.0 / step
@@ -207,7 +262,7 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         except RideComfortError as exc:
             warnings.warn(f"time comfort: the statistical error of a_w and VDV could not be "
                           f"estimated from the road's spectrum ({exc}); it is nan",
-                          RuntimeWarning, stacklevel=2)
+                          RideComfortWarning, stacklevel=2)
         else:
             for k, ch in enumerate(names):
                 errors[ch] = statistical_errors(float(effective_bandwidth(ref.freqs_hz,
@@ -230,6 +285,6 @@ def time_comfort(system, road, *, vehicle=None, speed: float, duration: float = 
         method="time", vehicle=vehicle.name, road=road.description, speed=v, duration=n * step,
         points=tuple(point_figures(p, values, units) for p in pts), grid=None, record=record,
         channels=names, freqs_hz=np.zeros(0), weighted_psd=np.zeros((0, len(channels))),
-        t=res.t[n0:n0 + n], weighted=weighted)
+        t=res.t[n0:n0 + n], weighted=weighted, lift_off=dict(res.lift_off))
 
 

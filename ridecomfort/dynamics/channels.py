@@ -54,7 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..exceptions import InputError
-from ..model.validate import finite
+from .limits import BODY_COORDINATE
 
 __all__ = [
     "BodyPoint",
@@ -98,7 +98,8 @@ class BodyPoint:
     Attributes
     ----------
     x, y : float, m
-        Finite.
+        Within :data:`~ridecomfort.dynamics.limits.BODY_COORDINATE` (|x|, |y|
+        <= 100 m, the vehicle file's range of positions).
     """
 
     x: float
@@ -106,7 +107,8 @@ class BodyPoint:
 
     def __post_init__(self):
         for key in ("x", "y"):
-            object.__setattr__(self, key, finite(f"point: {key}", getattr(self, key), unit="m"))
+            object.__setattr__(self, key, BODY_COORDINATE.check(f"point: {key}",
+                                                                getattr(self, key)))
 
     def __str__(self) -> str:
         y = f",y={_number(self.y)}" if self.y != 0.0 else ""
@@ -141,7 +143,7 @@ class BodyPoint:
             if not eq or key not in ("x", "y") or key in vals:
                 raise InputError(f"{where}: expected body@x=X[,y=Y] (m from the body CG), got "
                                  f"{item.strip()!r} in {raw!r}")
-            vals[key] = finite(f"{where}: {key}", val.strip(), unit="m")
+            vals[key] = BODY_COORDINATE.check(f"{where}: {key}", val.strip())
         if "x" not in vals:
             raise InputError(f"{where}: x is required in {raw!r}, e.g. body@x=1.2,y=0.4")
         return cls(vals["x"], vals.get("y", 0.0))

@@ -44,6 +44,7 @@ from ..model.system import LinearSystem
 from ..model.validate import positive
 from ..model.vehicle import Vehicle
 from .fit import vehicle_of
+from .limits import FREQUENCY, POINTS
 from .statespace import output_map
 
 __all__ = [
@@ -59,6 +60,9 @@ __all__ = [
     "spectral_factor",
     "TRACK_MODES",
 ]
+
+#: Frequencies solved at once by :func:`frequency_response`.
+CHUNK = 256
 
 #: How the road profile(s) reach the wheels: one profile under both tracks,
 #: one track only, or the two tracks as separate inputs.
@@ -151,9 +155,10 @@ def _frequencies(freqs_hz: Any) -> np.ndarray:
     if f.ndim != 1 or f.size == 0:
         raise InputError(f"frequencies: expected a 1-D array of frequencies in Hz, got shape "
                          f"{f.shape}")
-    if not np.isfinite(f).all() or (f < 0).any():
-        bad = f[~np.isfinite(f) | (f < 0)][0]
-        raise InputError(f"frequencies: must be finite and >= 0 Hz, got {bad}")
+    bad = ~(np.isfinite(f) & (f >= 0) & (f <= FREQUENCY.high))
+    if bad.any():
+        raise InputError(f"frequencies: must be finite, >= 0 and <= {FREQUENCY.high:g} Hz, got "
+                         f"{f[bad][0]:g}")
     return f
 
 
@@ -180,10 +185,7 @@ def frequency_grid(fmin: float, fmax: float, points: int, *, spacing: str = "log
         raise InputError(f"fmin: must be {rule}, got {fmin}")
     if fmin >= fmax:
         raise InputError(f"fmin: must be < fmax, got fmin={fmin}, fmax={fmax}")
-    whole = isinstance(points, int | np.integer) or (
-        isinstance(points, float | np.floating) and float(points).is_integer())
-    if isinstance(points, bool) or not whole or points < 2:
-        raise InputError(f"points: must be an integer >= 2, got {points!r}")
+    points = POINTS.check("points", points)
     if spacing == "log":
         return np.geomspace(fmin, fmax, int(points))
     if spacing == "linear":
@@ -224,29 +226,35 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
 
     Notes
     -----
-    ``H(w) = (C - w^2 M + i w B)^-1 (Kh + i w Bh)``, one batched
-    :func:`numpy.linalg.solve` over all frequencies.
+    ``H(w) = (C - w^2 M + i w B)^-1 (Kh + i w Bh)``, a batched
+    :func:`numpy.linalg.solve` over blocks of :data:`CHUNK` frequencies (so
+    the work arrays stay ``(CHUNK, n_dof, n_dof)`` for any number of points).
     """
     if system.symbolic:
         system = system.numeric()
     f = _frequencies(freqs_hz)
-    w = 2 * np.pi * f
     M, B, C, Kh, Bh = (np.asarray(a, dtype=float) for a in
                        (system.M, system.B, system.C, system.Kh, system.Bh))
-    iw = (1j * w)[:, None, None]
-    dyn = C[None] + iw * B[None] + (iw**2) * M[None]
-    rhs = Kh[None] + iw * Bh[None]
-    try:
-        Hq = np.linalg.solve(dyn, rhs)
-    except np.linalg.LinAlgError:
-        bad = next((float(fk) for fk, d in zip(f, dyn, strict=True)
-                    if np.linalg.matrix_rank(d) < d.shape[0]), math.nan)
-        raise ComputationError(f"frequency response: C - w^2 M + i w B is singular at "
-                               f"f = {bad:g} Hz (an undamped natural frequency, or a free "
-                               f"rigid-body mode at 0 Hz)") from None
     out = output_map(system, outputs, vehicle=vehicle)
-    Cy = out.Cq[None] + iw * out.Cv[None] + (iw**2) * out.Ca[None]
-    H = Cy @ Hq + out.Dh[None] + iw * out.Dhd[None]
+    H = np.empty((f.size, len(out.names), Kh.shape[1]), dtype=complex)
+    for lo in range(0, f.size, CHUNK):
+        fk = f[lo:lo + CHUNK]
+        iw = (2j * np.pi * fk)[:, None, None]
+        dyn = C[None] + iw * B[None] + (iw**2) * M[None]
+        rhs = Kh[None] + iw * Bh[None]
+        try:
+            Hq = np.linalg.solve(dyn, rhs)
+        except np.linalg.LinAlgError:
+            bad = next((float(x) for x, d in zip(fk, dyn, strict=True)
+                        if np.linalg.matrix_rank(d) < d.shape[0]), math.nan)
+            raise ComputationError(f"frequency response: C - w^2 M + i w B is singular at "
+                                   f"f = {bad:g} Hz (an undamped natural frequency, or a free "
+                                   f"rigid-body mode at 0 Hz)") from None
+        Cy = out.Cq[None] + iw * out.Cv[None] + (iw**2) * out.Ca[None]
+        H[lo:lo + CHUNK] = Cy @ Hq + out.Dh[None] + iw * out.Dhd[None]
+    if not np.isfinite(H).all():
+        raise ComputationError("frequency response: a result is not finite (on valid input; "
+                               "please report this with the vehicle)")
     return FrequencyResponse(freqs_hz=f, H=H, outputs=out.names, inputs=tuple(system.inputs),
                              units=out.units)
 
@@ -555,3 +563,4 @@ def iso8608_response(system: LinearSystem, freqs_hz: Any, *, speed: float, road_
     spectrum = Iso8608Spectrum.unbounded(road_class, tracks=tracks, track_width=track_width)
     return road_psd_response(system, freqs_hz, speed=speed, spectrum=spectrum, vehicle=vehicle,
                              outputs=outputs)
+

@@ -34,6 +34,23 @@ that is ``x' = A x + E h`` with ``A = -L``.  Methods:
     on the exact continuous h(t), tight tolerances, steps no longer than dt,
     dense output at the sample times.
 
+Sampling.  The exact method is exact for the held input, so what limits dt is
+the road: a cubic through h and h' at both ends of an interval holds a sine
+of k samples per period to ``(2 pi/k)^4/384`` of its amplitude, and a bump
+shorter than one sample interval is missed altogether.
+:func:`check_sampling` refuses a dt for which the road moves more than
+1/:data:`~ridecomfort.road.limits.SAMPLES_PER_FEATURE` (6) of its shortest
+feature (:attr:`ridecomfort.road.Road.feature`: a bump's length, the
+shortest wavelength) per sample, naming the largest usable dt.
+
+Lift-off.  The model is linear: it holds a wheel on the road whatever the
+force.  The total tire force is the static wheel load (``N = -Kh^T q_s``,
+``C q_s = F``, the loads of :func:`ridecomfort.dynamics.static.static_state`
+computed from the simulated system itself) plus the dynamic tire force
+channel; every wheel where it goes below zero is reported with the first
+sample time it does (:attr:`Response.lift_off`, and a
+:class:`~ridecomfort.exceptions.LiftOffWarning`).
+
 At every sample the response gives q, q' = u + M^-1 Bh h and
 q'' = M^-1 (Kh h + Bh h' - B q' - C q) = u' + M^-1 Bh h', with the exact
 h' = v dh/ds, and the chosen output channels (:mod:`ridecomfort.dynamics.channels`).
@@ -45,20 +62,26 @@ built-in shapes, which start at height 0).
 
 from __future__ import annotations
 
+import html
 import math
+import warnings
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..exceptions import ComputationError, InputError
+from ..exceptions import ComputationError, InputError, LiftOffWarning
 from ..model.validate import positive
 from ..road import Road, wheel_inputs, wheel_offsets, wheel_tracks
-from .channels import Channel, channel_matrices, derived_channels, dof_channels
+from ..road.limits import SAMPLES_PER_FEATURE, SPEED, show
+from .channels import Channel, channel_matrices, derived_channels, dof_channels, dof_unit
 from .fit import vehicle_of
+from .limits import DURATION, STEP
+from .resources import progress, require, simulate_bytes
 from .statespace import state_form
 
-__all__ = ["Response", "simulate", "METHODS", "SAMPLE_INTERVAL", "time_grid"]
+__all__ = ["Response", "simulate", "METHODS", "SAMPLE_INTERVAL", "time_grid", "check_sampling",
+           "check_memory", "static_wheel_loads"]
 
 #: Integration methods of :func:`simulate`.
 METHODS = ("exact", "rk45", "dop853")
@@ -91,6 +114,13 @@ class Response:
         Unit of each derived channel.
     method : str
     speed : float, m/s
+    static_loads : dict of str to float, N
+        The static load of each wheel (``w1L``, ...; positive when the road
+        pushes up): ``-Kh^T q_s`` with ``C q_s = F`` (module docstring).
+    lift_off : dict of str to float, s
+        Every wheel whose total tire force (static load plus the dynamic
+        tire force) goes below zero, with the first sample time it does;
+        empty when no wheel lifts off.
     """
 
     t: np.ndarray
@@ -106,6 +136,8 @@ class Response:
     units: tuple[str, ...]
     method: str
     speed: float
+    static_loads: dict[str, float] = field(default_factory=dict)
+    lift_off: dict[str, float] = field(default_factory=dict)
 
     def channel(self, name: str | Channel) -> np.ndarray:
         """One series by name: a derived channel, a coordinate, ``<dof>:vel``, ``<dof>:acc``.
@@ -141,28 +173,178 @@ class Response:
         """The CSV layout: names and data shaped (n_columns, n_t).
 
         ``t``, every displacement (named by its coordinate), ``<dof>:vel`` and
-        ``<dof>:acc`` per coordinate, then the derived channels.
+        ``<dof>:acc`` per coordinate, the derived channels, then the road
+        height under each wheel (named by its input, ``h1L``, ...) and its
+        rate (``h1L:rate``).  :meth:`column_units` gives their units.
         """
-        names = ("t",) + dof_channels(self) + self.channels
+        names = ("t",) + dof_channels(self) + self.channels + tuple(self.inputs) \
+            + tuple(f"{h}:rate" for h in self.inputs)
         rows = [self.t[None, :], self.q]
         pairs = np.empty((2 * len(self.dof), self.t.size))
         pairs[0::2] = self.qd
         pairs[1::2] = self.qdd
-        rows += [pairs, self.values]
+        rows += [pairs, self.values, self.h, self.hd]
         return names, np.vstack(rows)
+
+    def column_units(self) -> tuple[str, ...]:
+        """The unit of each column of :meth:`columns` (``s``, ``m``, ``rad/s²``, ``N``, ...)."""
+        dofs = tuple(dof_unit(d) for d in self.dof) + tuple(
+            dof_unit(d, q) for d in self.dof for q in ("vel", "acc"))
+        return ("s",) + dofs + tuple(self.units) + ("m",) * len(self.inputs) \
+            + ("m/s",) * len(self.inputs)
+
+    def summary(self, names: Iterable[str | Channel] | None = None) -> list[dict]:
+        """Peak (largest magnitude, with its time) and r.m.s. of channels over the run.
+
+        Parameters
+        ----------
+        names : iterable of str or Channel, optional
+            Derived channels or coordinates (``body.z:acc``); default the
+            derived channels.
+
+        Returns
+        -------
+        list of dict
+            ``{"channel", "unit", "peak", "at_s", "rms"}`` per channel.
+        """
+        rows = []
+        for name in (self.channels if names is None else names):
+            name = str(name)
+            if name in self.channels:
+                y, unit = self.values[self.channels.index(name)], \
+                    self.units[self.channels.index(name)]
+            else:
+                y = self.channel(name)      # a coordinate, or an error naming what there is
+                ch = Channel.parse(name)
+                unit = dof_unit(str(ch.target), ch.quantity)
+            k = int(np.argmax(np.abs(y)))
+            rows.append({"channel": name, "unit": unit, "peak": float(y[k]),
+                         "at_s": float(self.t[k]), "rms": float(np.sqrt(np.mean(y * y)))})
+        return rows
+
+    def lift_off_text(self) -> str:
+        """The lift-off as one line for people ('' when no wheel lifts off)."""
+        if not self.lift_off:
+            return ""
+        first = ", ".join(f"{w} at t = {t:.4g} s" for w, t in self.lift_off.items())
+        return (f"lift-off: the total tire force (static load + dynamic) goes below zero at "
+                f"{first}; the linear model holds the wheel on the road, so the response "
+                f"after that is not physical")
+
+    def __repr__(self) -> str:
+        return (f"<Response {self.method}: {len(self.dof)} DOF, {self.t.size} samples to "
+                f"{self.t[-1]:g} s at {self.speed:g} m/s; channels {', '.join(self.channels)}"
+                + (f"; lift-off at {', '.join(self.lift_off)}" if self.lift_off else "") + ">")
+
+    def _repr_html_(self) -> str:
+        """The summary of the derived channels as an HTML table (Jupyter)."""
+        rows = "".join(
+            f"<tr><td>{html.escape(r['channel'])}</td><td>{html.escape(r['unit'])}</td>"
+            f"<td>{r['peak']:.4g}</td><td>{r['at_s']:.3f}</td><td>{r['rms']:.4g}</td></tr>"
+            for r in self.summary())
+        note = f"<p>{html.escape(self.lift_off_text())}</p>" if self.lift_off else ""
+        return (f"<p>time response ({html.escape(self.method)}), {self.t.size} samples, t = 0 "
+                f"... {self.t[-1]:g} s, {self.speed:g} m/s</p><table><thead><tr><th>channel"
+                f"</th><th>unit</th><th>peak</th><th>at t [s]</th><th>r.m.s.</th></tr></thead>"
+                f"<tbody>{rows}</tbody></table>{note}")
+
+
+def _samples(duration: float, dt: float, *, names: tuple[str, str] = ("duration", "dt")) -> int:
+    """The sample count of :func:`time_grid`, with its checks (`names`: how to call the two)."""
+    duration = DURATION.check(names[0], duration)
+    dt = STEP.check(names[1], dt)
+    if dt > duration:
+        raise InputError(f"{names[1]}: must be <= {names[0]} = {duration:g} s, got {dt:g}")
+    n = math.floor(duration / dt + 1e-9) + 1
+    if n > MAX_SAMPLES:
+        raise InputError(f"{names[1]}: {names[0]}/{names[1]} gives {show(n)} samples, more than "
+                         f"{MAX_SAMPLES}; use a larger {names[1]} or a shorter {names[0]}")
+    return n
 
 
 def time_grid(duration: float, dt: float) -> np.ndarray:
-    """Sample times 0, dt, 2 dt, ... <= duration (within 1e-9 dt of it), s."""
-    duration = positive("duration", duration)
-    dt = positive("dt", dt)
-    if dt > duration:
-        raise InputError(f"dt: must be <= duration = {duration!r} s, got {dt!r}")
-    n = math.floor(duration / dt + 1e-9)
-    if n + 1 > MAX_SAMPLES:
-        raise InputError(f"dt: duration/dt gives {n + 1} samples, more than {MAX_SAMPLES}; "
-                         f"use a larger dt or a shorter duration")
-    return dt * np.arange(n + 1)
+    """Sample times 0, dt, 2 dt, ... <= duration (within 1e-9 dt of it), s.
+
+    Raises
+    ------
+    InputError
+        A duration or dt outside :data:`~ridecomfort.dynamics.limits.DURATION`,
+        :data:`~ridecomfort.dynamics.limits.STEP`, dt > duration, more
+        than :data:`MAX_SAMPLES` samples.
+    """
+    n = _samples(duration, dt)
+    return float(dt) * np.arange(n)
+
+
+def check_sampling(road: Road, speed: float, dt: float, *, where: str = "dt") -> None:
+    """Refuse a dt too coarse for the road at `speed` (module docstring, Sampling).
+
+    Raises
+    ------
+    InputError
+        ``"dt: 0.5 s samples the road every 5 m, its shortest feature is 0.5 m: use dt
+        <= 0.00833 s (6 samples per feature)"``.
+    """
+    feature = road.feature
+    if not feature < math.inf:
+        return
+    step = float(speed) * float(dt)
+    largest = feature / (SAMPLES_PER_FEATURE * float(speed))
+    if step * SAMPLES_PER_FEATURE > feature * (1 + 1e-9):
+        raise InputError(f"{where}: {float(dt):g} s samples the road every {step:.3g} m, its "
+                         f"shortest feature (a bump's length, the shortest wavelength) is "
+                         f"{feature:.3g} m: use {where} <= {largest:.3g} s "
+                         f"({SAMPLES_PER_FEATURE} samples per feature)")
+
+
+def largest_step(road: Road, speed: float) -> float:
+    """The largest dt :func:`check_sampling` accepts for `road` at `speed`, s (inf: any)."""
+    return road.feature / (SAMPLES_PER_FEATURE * float(speed))
+
+
+def check_memory(samples: float, *, system, n_channels: int, method: str = "exact",
+                 names: tuple[str, str] = ("duration", "dt"), extra: float = 0.0) -> None:
+    """Refuse a time response whose memory estimate exceeds the budget (before it starts).
+
+    :func:`ridecomfort.dynamics.resources.simulate_bytes` (+ `extra` bytes)
+    against :func:`ridecomfort.dynamics.resources.budget`.
+    """
+    need = simulate_bytes(samples, n_dof=len(system.dof), n_inputs=len(system.inputs),
+                          n_channels=n_channels, method=method) + extra
+    option = names[1] if method != "exact" else names[0]
+    require(need, what=f"{show(int(samples))} samples", option=option,
+            remedy=f"a shorter {names[0]} or a larger {names[1]}")
+
+
+def static_wheel_loads(system) -> np.ndarray:
+    """The static load under each road input, ``N = -Kh^T q_s`` with ``C q_s = F``, N.
+
+    The loads of :func:`ridecomfort.dynamics.static.static_state` (module
+    docstring of :mod:`ridecomfort.dynamics.static`), from the system's own
+    C, F and Kh; shape (n_inputs,).
+    """
+    C = np.asarray(system.C, dtype=float)
+    F = np.asarray(system.F, dtype=float).reshape(-1)
+    Kh = np.asarray(system.Kh, dtype=float)
+    if not F.any():
+        return np.zeros(Kh.shape[1])
+    try:
+        qs = np.linalg.solve(C, F)
+    except np.linalg.LinAlgError:
+        raise InputError("simulate: the stiffness matrix C is singular, no static "
+                         "equilibrium") from None
+    return -Kh.T @ qs
+
+
+def _lift_off(t: np.ndarray, loads: np.ndarray, forces: np.ndarray,
+              labels: tuple[str, ...]) -> dict[str, float]:
+    """First sample time at which ``loads + forces`` < 0, per wheel that has one."""
+    out = {}
+    for k, label in enumerate(labels):
+        below = np.flatnonzero(loads[k] + forces[k] < 0.0)
+        if below.size:
+            out[label] = float(t[below[0]])
+    return out
 
 
 #: Padé [13/13] coefficients b_0 ... b_13 and the largest 1-norm theta_13 for which
@@ -305,15 +487,19 @@ def _exact_response(A: np.ndarray, E: np.ndarray, h: np.ndarray, hd: np.ndarray,
     active = ~(still[:-1] & still[1:] & np.all(h[:, 1:] == h[:, :-1], axis=0))
     bounds = np.concatenate([[0], np.flatnonzero(np.diff(active)) + 1, [n_t - 1]])
     powers = [Phi]                      # Phi^(2^i)
+    block = 4096                        # samples per block of forcing (and per progress call)
     for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist(), strict=True):
         # intervals a ... b-1, which give the samples a+1 ... b
         if active[a]:
-            coeffs = _hermite(h[:, a:b + 1], hd[:, a:b + 1], dt)
-            forcing = sum(g @ c for g, c in zip(G, coeffs, strict=True))
             xk = x[:, a]
-            for k in range(b - a):
-                xk = Phi @ xk + forcing[:, k]
-                x[:, a + k + 1] = xk
+            for lo in range(a, b, block):
+                hi = min(lo + block, b)
+                coeffs = _hermite(h[:, lo:hi + 1], hd[:, lo:hi + 1], dt)
+                forcing = sum(g @ c for g, c in zip(G, coeffs, strict=True))
+                for k in range(hi - lo):
+                    xk = Phi @ xk + forcing[:, k]
+                    x[:, lo + k + 1] = xk
+                progress("simulating", hi / (n_t - 1))
             continue
         eq = equilibrium(h[:, a]) if h[:, a].any() else None
         if eq is not None:
@@ -389,22 +575,42 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     Raises
     ------
     InputError
-        A speed, duration or dt that is not a finite number > 0, dt >
-        duration, an unknown method or channel, a system that does not fit
-        the vehicle.
+        A speed, duration or dt outside its plausible range
+        (:mod:`ridecomfort.road.limits`, :mod:`ridecomfort.dynamics.limits`),
+        dt > duration, a dt too coarse for the road (:func:`check_sampling`),
+        more samples than the memory budget allows (:func:`check_memory`),
+        an unknown method or channel, a road that is not a
+        :class:`~ridecomfort.road.Road`, a system that does not fit the
+        vehicle.
+    ComputationError
+        The solver failed, or a result is not finite (on valid input: a
+        report is welcome).
+
+    Warns
+    -----
+    LiftOffWarning
+        A wheel's total tire force goes below zero (module docstring).
     """
     if method not in METHODS:
         raise InputError(f"method: expected one of {', '.join(METHODS)}, got {method!r}")
-    speed = positive("speed", speed)
+    if not isinstance(road, Road):
+        raise InputError(f"road: expected a ridecomfort.road.Road (e.g. Road.on(Bump(0.05, "
+                         f"0.5)) or iso8608('C')), got {type(road).__name__}")
+    speed = SPEED.check("speed", speed)
     rtol = positive("rtol", rtol)
     atol = None if atol is None else positive("atol", atol)
-    t = time_grid(duration, dt)
+    n_t = _samples(duration, dt)
     dt = float(dt)
+    check_sampling(road, speed, dt)
     if getattr(system, "symbolic", False):
         system = system.numeric()
     vehicle = vehicle_of(system, vehicle, where="simulate")
     names = tuple(derived_channels(system, vehicle) if channels is None else channels)
+    check_memory(n_t, system=system, n_channels=len(names) + len(system.inputs), method=method)
+    t = dt * np.arange(n_t)
     cm = channel_matrices(system, vehicle, names)
+    wheels = tuple(w.label for w in vehicle.wheels)
+    tire = channel_matrices(system, vehicle, [f"{w}:tire_force" for w in wheels])
     form = state_form(system).rate_free()
     A, E = form.A, form.E
     nd = form.n_dof
@@ -436,7 +642,13 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
         def rhs(time, state):
             return A @ state + E @ heights(time)
 
-        sol = solve_ivp(rhs, (0.0, float(t[-1])), x0, method=_IVP[method], t_eval=t,
+        end = float(t[-1])
+
+        def rhs_shown(time, state):
+            progress("simulating", time / end if end > 0 else 1.0)
+            return rhs(time, state)
+
+        sol = solve_ivp(rhs_shown, (0.0, end), x0, method=_IVP[method], t_eval=t,
                         rtol=rtol, atol=tol, max_step=dt)
         if not sol.success:
             raise ComputationError(f"simulate: the {method} solver failed at t = "
@@ -446,6 +658,16 @@ def simulate(system, road: Road, *, speed: float, duration: float, vehicle=None,
     qd = x[:nd] + Mbh @ h
     qdd = A[:nd] @ x + E[:nd] @ h + Mbh @ hd    # = u' + M^-1 Bh h'
     values = cm.evaluate(q, qd, qdd, h, hd)
-    return Response(t=t, q=q, qd=qd, qdd=qdd, dof=tuple(system.dof), h=h, hd=hd,
+    for what, arr in (("motion", x), ("acceleration", qdd), ("channels", values)):
+        if not np.isfinite(arr).all():
+            raise ComputationError(f"simulate: a {what} result is not finite (on valid input; "
+                                   f"please report this with the vehicle and the road)")
+    loads = static_wheel_loads(system)
+    lift = _lift_off(t, loads, tire.evaluate(q, qd, qdd, h, hd), wheels)
+    resp = Response(t=t, q=q, qd=qd, qdd=qdd, dof=tuple(system.dof), h=h, hd=hd,
                     inputs=tuple(system.inputs), channels=cm.names, values=values,
-                    units=cm.units, method=method, speed=speed)
+                    units=cm.units, method=method, speed=speed,
+                    static_loads=dict(zip(wheels, loads.tolist(), strict=True)), lift_off=lift)
+    if lift:
+        warnings.warn(LiftOffWarning(f"simulate: {resp.lift_off_text()}"), stacklevel=2)
+    return resp

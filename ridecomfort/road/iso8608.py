@@ -42,6 +42,7 @@ import numpy as np
 
 from ..exceptions import InputError
 from ..model.validate import finite
+from .limits import LINES, SEED, SPATIAL_FREQUENCY, TRACK_WIDTH
 from .profiles import Flat, Profile, _asarray
 from .tracks import DEFAULT_TRACK_WIDTH, TRACKS, Road
 
@@ -95,6 +96,12 @@ class Harmonic(Profile):
             (np.sin if derivative else np.cos)(arg, out=arg)
             out[lo:lo + step] = arg @ weights
         return out.reshape(s.shape)
+
+    @property
+    def feature(self) -> float:
+        """The shortest wavelength of the lines, m."""
+        top = float(np.max(self.frequencies)) if self.frequencies.size else 0.0
+        return 1.0 / top if top > 0 else math.inf
 
     def height(self, s) -> np.ndarray:
         return self._eval(s, False)
@@ -171,10 +178,7 @@ def _tracks(tracks: str, track_width: float) -> tuple[str, float]:
     if tracks not in TRACK_MODES:
         raise InputError(f"iso8608 tracks: expected one of {', '.join(TRACK_MODES)}, "
                          f"got {tracks!r}")
-    width = finite("iso8608 track_width:", track_width, unit="m")
-    if not width > 0:
-        raise InputError(f"iso8608 track_width: must be > 0, got {track_width!r}")
-    return tracks, width
+    return tracks, TRACK_WIDTH.check("iso8608 track_width", track_width)
 
 
 def iso8608_psd(n, road_class: str) -> np.ndarray:
@@ -343,16 +347,15 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
     tracks, track_width = _tracks(tracks, track_width)
     if track not in TRACKS:
         raise InputError(f"iso8608 track: expected one of {', '.join(TRACKS)}, got {track!r}")
-    n_min = finite("iso8608 n_min:", n_min, unit="cycles/m")
-    n_max = finite("iso8608 n_max:", n_max, unit="cycles/m")
-    if not n_min > 0:
-        raise InputError(f"iso8608 n_min: must be > 0, got {n_min!r}")
+    n_min = SPATIAL_FREQUENCY.check("iso8608 n_min", n_min)
+    n_max = SPATIAL_FREQUENCY.check("iso8608 n_max", n_max)
     if not n_max > n_min:
-        raise InputError(f"iso8608 n_max: must be > n_min = {n_min!r}, got {n_max!r}")
-    if isinstance(lines, bool) or not isinstance(lines, int | np.integer) or lines < 1:
-        raise InputError(f"iso8608 lines: must be a whole number >= 1, got {lines!r}")
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
-        raise InputError(f"iso8608 seed: must be a whole number >= 0, got {seed!r}")
+        raise InputError(f"iso8608 n_max: must be > n_min = {n_min:g}, got {n_max:g}")
+    if isinstance(lines, str) or isinstance(seed, str):
+        raise InputError(f"iso8608 {'lines' if isinstance(lines, str) else 'seed'}: must be a "
+                         f"whole number, got {lines if isinstance(lines, str) else seed!r}")
+    lines = LINES.check("iso8608 lines", lines)
+    seed = SEED.check("iso8608 seed", seed)
     spec = Iso8608Spectrum(c, n_min, n_max, int(lines), tracks, track_width)
     dn = (spec.n_max - spec.n_min) / spec.lines
     n = spec.n_min + (np.arange(spec.lines) + 0.5) * dn

@@ -11,10 +11,11 @@ from typing import Any
 import numpy as np
 
 from ..exceptions import InputError
+from .limits import PROFILE_DISTANCE, PROFILE_HEIGHT, PROFILE_SPACING, show
 from .profiles import Profile, _asarray
 from .tracks import Road
 
-__all__ = ["Measured", "read_profile_csv"]
+__all__ = ["MAX_CSV_BYTES", "Measured", "profile_problem", "read_profile_csv"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -38,10 +39,23 @@ class Measured(Profile):
     _spline: Any = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
+        d = np.asarray(self.distance, dtype=float)
+        if d.ndim != 1 or d.size < 2 or np.shape(self.heights) != d.shape:
+            raise InputError(f"measured profile: distance and heights must be 1-D arrays of the "
+                             f"same length >= 2, got shapes {np.shape(d)} and "
+                             f"{np.shape(self.heights)}")
+        problem = profile_problem(d, np.asarray(self.heights, dtype=float))
+        if problem is not None:
+            raise InputError(f"measured profile: point {problem[0] + 1}: {problem[1]}")
         if self.interp == "cubic":
             from scipy.interpolate import CubicSpline
 
             object.__setattr__(self, "_spline", CubicSpline(self.distance, self.heights))
+
+    @property
+    def feature(self) -> float:
+        """The smallest spacing of the points, m."""
+        return float(np.min(np.diff(self.distance)))
 
     def height(self, s) -> np.ndarray:
         s = _asarray(s)
@@ -65,6 +79,39 @@ class Measured(Profile):
 
 # -- measured profiles ---------------------------------------------------------
 
+#: Largest CSV road file read, bytes (about a million points: the rows become
+#: Python objects of about ten times their text while they are read).
+MAX_CSV_BYTES = 20_000_000
+
+
+def profile_problem(distance: np.ndarray, heights: np.ndarray) -> tuple[int, str] | None:
+    """The first point that breaks a rule of a measured profile, and the rule; None if none.
+
+    Distances within :data:`~ridecomfort.road.limits.PROFILE_DISTANCE`,
+    strictly increasing by at least the smallest
+    :data:`~ridecomfort.road.limits.PROFILE_SPACING` (a closer pair would
+    make a slope of ``dh/1e-300``), heights within
+    :data:`~ridecomfort.road.limits.PROFILE_HEIGHT`.
+    """
+    for limit, values, what in ((PROFILE_DISTANCE, distance, "distance"),
+                                (PROFILE_HEIGHT, heights, "height")):
+        bad = np.flatnonzero(~((values >= limit.low) & (values <= limit.high)))
+        if bad.size:
+            return int(bad[0]), (f"{what} must be a finite number from {limit.text()}, got "
+                                 f"{show(float(values.flat[bad[0]]))}")
+    step = np.diff(distance)
+    bad = np.flatnonzero(~(step >= PROFILE_SPACING.low))
+    if bad.size:
+        k = int(bad[0])
+        if step[k] <= 0:
+            return k + 1, (f"distance must increase, got {show(float(distance[k + 1]))} after "
+                           f"{show(float(distance[k]))}")
+        return k + 1, (f"distance must increase by at least {PROFILE_SPACING.low:g} m "
+                       f"({PROFILE_SPACING.name}), got {show(float(distance[k + 1]))} after "
+                       f"{show(float(distance[k]))}")
+    return None
+
+
 def read_profile_csv(path: str | Path, *, interp: str = "linear") -> Road:
     """A measured road from a CSV file: distance (m), left height (m)[, right height (m)].
 
@@ -81,12 +128,10 @@ def read_profile_csv(path: str | Path, *, interp: str = "linear") -> Road:
     """
     if interp not in ("linear", "cubic"):
         raise InputError(f"csv interp: expected one of linear, cubic, got {interp!r}")
+    from ..model.vehicle import read_text_capped
+
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read the road file ({exc.__class__.__name__}: "
-                         f"{getattr(exc, 'strerror', None) or exc})") from None
+    text = read_text_capped(path, MAX_CSV_BYTES, "road file")
     rows = [(i, r) for i, r in enumerate(csv.reader(text.splitlines()), start=1)
             if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
     if rows:
@@ -121,11 +166,10 @@ def read_profile_csv(path: str | Path, *, interp: str = "linear") -> Road:
                          f"got {len(data)}")
     arr = np.array(data)
     d = arr[:, 0]
-    bad = np.nonzero(np.diff(d) <= 0)[0]
-    if bad.size:
-        k = int(bad[0])
-        raise InputError(f"{path} line {rows[k + 1][0]}: distance must increase, got "
-                         f"{float(d[k + 1])!r} after {float(d[k])!r}")
+    for col in range(1, arr.shape[1]):
+        problem = profile_problem(d, arr[:, col])
+        if problem is not None:
+            raise InputError(f"{path} line {rows[problem[0]][0]}: {problem[1]}")
     left = Measured(d, arr[:, 1].copy(), interp)
     right = Measured(d, arr[:, 2].copy(), interp) if arr.shape[1] == 3 else left
     return Road(left, right, description=f"measured profile {p.name} ({interp})")

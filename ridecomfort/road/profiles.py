@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..model.validate import finite, positive
+from .limits import HEIGHT, LENGTH, SIGNED_HEIGHT, START, Limit
 
 __all__ = ["Profile", "Flat", "Bump", "Pothole", "Sine", "Ramp", "SumProfile"]
 
@@ -34,15 +34,15 @@ def _asarray(s) -> np.ndarray:
     return np.asarray(s, dtype=float)
 
 
-def _check(profile, positives: tuple[str, ...], finites: tuple[str, ...]) -> None:
-    """Validate a shape's parameters where it is made: ``Bump.length: must be ... > 0 (m)``."""
+def _check(profile, limits: dict[str, Limit]) -> None:
+    """Validate a shape's parameters where it is made, each against its plausible range.
+
+    ``Bump.length: must be a finite number from 0.001 to 10000 m, got 0.0``
+    (:mod:`ridecomfort.road.limits`).
+    """
     name = type(profile).__name__
-    for key in positives:
-        object.__setattr__(profile, key, positive(f"{name}.{key}", getattr(profile, key),
-                                                  unit="m"))
-    for key in finites:
-        object.__setattr__(profile, key, finite(f"{name}.{key}:", getattr(profile, key),
-                                                unit="m"))
+    for key, limit in limits.items():
+        object.__setattr__(profile, key, limit.check(f"{name}.{key}", getattr(profile, key)))
 
 
 # -- profiles of one track -----------------------------------------------------
@@ -51,8 +51,21 @@ class Profile:
     """Height of one track as a function of distance.
 
     Subclasses implement ``height(s)`` (m) and ``slope(s)`` (dh/ds, m/m),
-    vectorised: ``s`` an array of distances in m, the result the same shape.
+    vectorised: ``s`` an array of distances in m, the result the same shape,
+    and :attr:`feature`, the shortest distance over which the profile
+    changes (a time response must sample it finely enough:
+    :data:`ridecomfort.road.limits.SAMPLES_PER_FEATURE`).
     """
+
+    @property
+    def feature(self) -> float:
+        """The shortest feature of the profile, m (``inf`` for a level road).
+
+        A bump's, pothole's or ramp's length, a sine's wavelength, the
+        shortest wavelength of a random road, the smallest spacing of a
+        measured profile.
+        """
+        return math.inf
 
     def height(self, s) -> np.ndarray:  # pragma: no cover - interface
         raise NotImplementedError
@@ -105,8 +118,10 @@ def _cosine_bump_grid(start: float, step: float, count: int, height: float, leng
                       s0: float) -> tuple[np.ndarray, np.ndarray]:
     """:func:`_cosine_bump` at ``start + step * k``, evaluated only near the bump's support."""
     h, dh = np.zeros(count), np.zeros(count)
-    lo = max(0, math.floor((s0 - start) / step) - 1)    # one sample of margin each side;
-    hi = min(count, math.ceil((s0 + length - start) / step) + 2)   # the mask decides
+    # one sample of margin each side (the mask decides); clipped in float before floor, so a
+    # bump far outside the grid never asks for an integer of an overflowed quotient
+    lo = max(0, math.floor(min(max((s0 - start) / step, -1.0), count + 1.0)) - 1)
+    hi = min(count, math.ceil(min(max((s0 + length - start) / step, -2.0), count + 1.0)) + 2)
     if lo < hi:
         h[lo:hi], dh[lo:hi] = _cosine_bump(start + step * np.arange(lo, hi), height, length, s0)
     return h, dh
@@ -131,7 +146,11 @@ class Bump(Profile):
     start: float = 0.0
 
     def __post_init__(self):
-        _check(self, ('peak', 'length'), ('start',))
+        _check(self, {"peak": HEIGHT, "length": LENGTH, "start": START})
+
+    @property
+    def feature(self) -> float:
+        return self.length
 
     def height(self, s) -> np.ndarray:
         return _cosine_bump(s, self.peak, self.length, self.start)[0]
@@ -159,7 +178,11 @@ class Pothole(Profile):
     start: float = 0.0
 
     def __post_init__(self):
-        _check(self, ('depth', 'length'), ('start',))
+        _check(self, {"depth": HEIGHT, "length": LENGTH, "start": START})
+
+    @property
+    def feature(self) -> float:
+        return self.length
 
     def height(self, s) -> np.ndarray:
         return _cosine_bump(s, -self.depth, self.length, self.start)[0]
@@ -187,7 +210,11 @@ class Sine(Profile):
     start: float = 0.0
 
     def __post_init__(self):
-        _check(self, ('wavelength',), ('amplitude', 'start'))
+        _check(self, {"amplitude": SIGNED_HEIGHT, "wavelength": LENGTH, "start": START})
+
+    @property
+    def feature(self) -> float:
+        return self.wavelength
 
     def height(self, s) -> np.ndarray:
         s = _asarray(s)
@@ -219,7 +246,11 @@ class Ramp(Profile):
     start: float = 0.0
 
     def __post_init__(self):
-        _check(self, ('length',), ('step', 'start'))
+        _check(self, {"step": SIGNED_HEIGHT, "length": LENGTH, "start": START})
+
+    @property
+    def feature(self) -> float:
+        return self.length
 
     def height(self, s) -> np.ndarray:
         s = _asarray(s)
@@ -253,6 +284,10 @@ class SumProfile(Profile):
         if len(terms) == 1:
             return terms[0]
         return cls(tuple(terms))
+
+    @property
+    def feature(self) -> float:
+        return min(p.feature for p in self.terms)
 
     def height(self, s) -> np.ndarray:
         return sum((p.height(s) for p in self.terms), np.zeros_like(_asarray(s)))

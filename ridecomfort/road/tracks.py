@@ -9,13 +9,14 @@ axle, the vehicle's centre line) sees the mean of the two tracks,
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..exceptions import InputError
-from ..model.validate import positive
+from .limits import SPEED
 from .profiles import Flat, Profile, _asarray
 
 if TYPE_CHECKING:
@@ -64,6 +65,19 @@ class Road:
     def flat(cls) -> Road:
         return cls(Flat(), Flat(), "flat")
 
+    @property
+    def feature(self) -> float:
+        """The shortest feature of either track, m (:attr:`Profile.feature`).
+
+        For a random road also the shortest wavelength of its spectrum,
+        ``1/n_max``, whatever the profiles say.
+        """
+        short = min(self.left.feature, self.right.feature)
+        n_max = getattr(self.spectrum, "n_max", None)
+        if n_max and math.isfinite(n_max) and n_max > 0:
+            short = min(short, 1.0 / n_max)
+        return short
+
     def track(self, side: str) -> Profile:
         """The profile a wheel on `side` runs on: ``"L"``, ``"R"``, or ``""`` (plane: the mean)."""
         if side == "L":
@@ -83,6 +97,10 @@ class Road:
 class _Mean(Profile):
     a: Profile
     b: Profile
+
+    @property
+    def feature(self) -> float:
+        return min(self.a.feature, self.b.feature)
 
     def height(self, s) -> np.ndarray:
         if self.a is self.b:
@@ -157,7 +175,7 @@ def wheel_inputs(road: Road, vehicle, speed: float, t) -> tuple[np.ndarray, np.n
     h : ndarray, shape (n_inputs, n_t), m
     hdot : ndarray, shape (n_inputs, n_t), m/s
     """
-    v = positive("speed", speed, unit="m/s")
+    v = SPEED.check("speed", speed)
     t = np.atleast_1d(_asarray(t))
     offsets = wheel_offsets(vehicle)
     sides = wheel_tracks(vehicle)
