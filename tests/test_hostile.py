@@ -429,7 +429,6 @@ def test_a3_nothing_compared_is_not_agree(ride, tmp_path, entry):
     assert_refused_or_differs(o)
 
 
-@xfail("--rtol is accepted outside a sane range (inf, 1e300, below machine epsilon)")
 @pytest.mark.parametrize("rtol", ["inf", "1e300", "2", "1e-300"])
 def test_a4_rtol_out_of_range_is_refused(ride, rtol):
     assert_handled(ride("check", "--example", "paper-4-wheel", "--rtol", rtol),
@@ -468,7 +467,6 @@ def test_b1_deep_nesting_api():
         rc.loads(_DEEP_TOML)
 
 
-@xfail("paper --data: json's RecursionError escapes load_printed")
 def test_b1_deep_nesting_in_paper_data(ride, tmp_path):
     f = write(tmp_path, "deep.json", '{"vehicles": ' + "[" * 100000 + "]" * 100000 + "}")
     assert_handled(ride("paper", "--data", f))
@@ -478,7 +476,7 @@ _BIG_INT = "1" + "0" * 5000
 
 
 @pytest.mark.parametrize("where", failing(
-    ["vehicle", "against-toml", "paper-data"], {"paper-data"},
+    ["vehicle", "against-toml", "paper-data"], set(),
     "ints of more than 4300 digits: Python's int-str limit raises ValueError in the readers"))
 def test_b2_five_thousand_digit_integers(ride, tmp_path, where):
     if where == "vehicle":
@@ -553,7 +551,6 @@ def test_b5_plot_format_unknown(ride, tmp_path, command):
     assert_handled(o, mentions=("--plot",))
 
 
-@xfail("check --family --seed -1: numpy's ValueError from default_rng")
 def test_b6_negative_seed(ride):
     assert_handled(ride("check", "--family", 3, "--seed", -1), mentions=("--seed",))
 
@@ -574,7 +571,7 @@ _DEV_ZERO = [
 
 
 @pytest.mark.parametrize("case", failing(
-    _DEV_ZERO, {"dev-zero-paper-data"},
+    _DEV_ZERO, set(),
     "a device reports size 0, so the size cap is bypassed (CSV road and paper data have no "
     "cap): MemoryError after reading GBs"))
 def test_b7_dev_zero_is_refused_within_memory(pool, case):
@@ -595,7 +592,6 @@ def test_b7_vehicle_from_a_pipe_still_works(ride, tmp_path):
     assert assert_ok(o, json_output=True)["dof"][0] == "a1.z"
 
 
-@xfail("paper --data: a file that is not UTF-8 raises UnicodeDecodeError (only OSError caught)")
 def test_b8_paper_data_not_utf8(ride, tmp_path):
     assert_handled(ride("paper", "--data", write(tmp_path, "p.json", b'{"a": "\xff\xfe"}')))
 
@@ -770,7 +766,6 @@ _READY = ("import sys\nfrom ridecomfort.cli import main\nprint('ready', flush=Tr
 
 
 @pytest.mark.slow
-@xfail("a long time-domain comfort run shows no progress on a terminal")
 def test_d8_long_run_shows_progress_on_a_terminal():
     import pty
 
@@ -840,7 +835,6 @@ def test_e1_comfort_converges_at_every_speed(ride, example_name, speed):
 
 
 @pytest.mark.slow
-@xfail("the a_w integral does not converge at many speeds of a fine sweep")
 @pytest.mark.parametrize("example_name", ["car", "bus", "truck-8-wheel", "half-car",
                                           "paper-4-wheel"])
 @pytest.mark.parametrize("road_class", ["A", "C", "H"])
@@ -980,7 +974,7 @@ def test_g2_error_has_a_reason(ride, tmp_path):
 
 
 @pytest.mark.parametrize("where", failing(
-    ["vehicle", "against"], {"vehicle"},
+    ["vehicle", "against"], set(),
     "every problem is joined into one line: megabytes for many problems"))
 def test_g3_error_line_is_bounded(ride, tmp_path, where):
     if where == "vehicle":
@@ -1002,7 +996,7 @@ def test_g3_error_line_is_bounded(ride, tmp_path, where):
      "--plot", ""),
     ("simulate", "--example", "car", "--road", "flat", "--speed", "10", "--duration", "1",
      "--output", ""),
-], {"example-name"},
+], set(),
     "an empty path or name is taken as 'not given': the default vehicle, no --plot/--output",
     names=["file", "against", "example", "example-name", "plot", "output"]))
 def test_g4_empty_path_is_refused(ride, argv):

@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
+import re
 import sys
 import warnings
 
@@ -140,17 +141,29 @@ MAX_PROBLEM_CHARS = 300
 
 
 def _one_line(exc: Exception) -> str:
-    """The error on one bounded line: the first problems and the count of the others."""
+    """The error on one bounded line: the first problems and the count of the others.
+
+    A reader that stopped listing ends with ``... and N more problems``: that
+    count is added to the ones not shown here.
+    """
     lines = str(exc).splitlines() or [exc.__class__.__name__]
+    unlisted = 0
+    tail = _MORE.fullmatch(lines[-1].strip()) if len(lines) > 1 else None
+    if tail:
+        unlisted, lines = int(tail.group(1)), lines[:-1]
     lines = [ln if len(ln) <= MAX_PROBLEM_CHARS else ln[:MAX_PROBLEM_CHARS - 3] + "..."
-             for ln in lines[:MAX_PROBLEMS + 1]] + lines[MAX_PROBLEMS + 1:]
-    if len(lines) == 1:
+             for ln in lines]
+    total = len(lines) - 1 + unlisted
+    if total == 0:
         return lines[0]
     listed = lines[1:MAX_PROBLEMS]
-    rest = len(lines) - 1 - len(listed)
-    tail = f"; and {rest} more" if rest else ""
-    return (f"{lines[0]} (and {len(lines) - 1} more problem{'s' if len(lines) > 2 else ''}: "
-            + "; ".join(listed) + tail + ")")
+    rest = total - len(listed)
+    more = f"; and {rest} more" if rest else ""
+    return (f"{lines[0]} (and {total} more problem{'s' if total > 1 else ''}: "
+            + "; ".join(listed) + more + ")")
+
+
+_MORE = re.compile(r"\.\.\. and (\d+) more problems?")
 
 
 #: Warnings for developers, not for the user of the command line.

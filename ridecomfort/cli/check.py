@@ -70,12 +70,15 @@ def _axle_range(text: str) -> tuple[int, int]:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..derive.crosscheck import DEFAULT_RTOL
+    from ..derive.crosscheck import DEFAULT_RTOL, check_rtol
     from ..exceptions import InputError
+    from ..road.limits import SEED
 
-    rtol = DEFAULT_RTOL if args.rtol is None else args.rtol
-    if not rtol > 0:
-        raise InputError(f"--rtol: must be > 0, got {args.rtol}")
+    try:
+        rtol = DEFAULT_RTOL if args.rtol is None else check_rtol(args.rtol)
+    except InputError as exc:   # the option's name, with the rule of the API
+        raise InputError(f"--{exc}") from None
+    args.seed = SEED.check("--seed", args.seed)
     if args.family is not None:
         if args.file or args.example or args.against is not None:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "

@@ -28,7 +28,7 @@ def run(args: argparse.Namespace) -> int:
     from ..examples import EXAMPLES, example_text
     from ..exceptions import InputError
 
-    if args.list or not args.name:
+    if args.list or args.name is None:
         if args.name:
             raise InputError("give either NAME or --list, not both")
         width = max(map(len, EXAMPLES))

@@ -224,34 +224,65 @@ def reporting(report: Callable[[str, float], None] | None) -> Iterator[None]:
 
 
 class TerminalProgress:
-    """A one-line progress display on a terminal: shown after `delay` s, redrawn every 0.2 s.
+    """A one-line progress display on a terminal, redrawn by a background thread.
 
-    Call :meth:`close` (or use as a context manager) to clear the line.
+    Shown once a run has lasted `delay` seconds, redrawn every `interval`
+    seconds with the last :func:`progress` label and fraction (and an
+    estimate of the time left) or, before the first call, the time spent:
+    a long computation shows it is alive even where it reports nothing.
+    :meth:`close` stops the thread and clears the line.
     """
 
-    def __init__(self, stream: Any, *, delay: float = 1.0, interval: float = 0.2):
+    def __init__(self, stream: Any, *, delay: float = 1.0, interval: float = 0.25):
+        import threading
+
         self.stream = stream
         self.start = time.monotonic()
         self.delay = delay
         self.interval = interval
-        self.last = 0.0
+        self.label = "working"
+        self.fraction: float | None = None
         self.shown = False
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="ridecomfort-progress",
+                                        daemon=True)
+        self._thread.start()
 
     def __call__(self, label: str, fraction: float) -> None:
-        now = time.monotonic()
-        if now - self.start < self.delay or now - self.last < self.interval:
+        self.label, self.fraction = label, min(max(float(fraction), 0.0), 1.0)
+
+    def _run(self) -> None:
+        if self._stop.wait(self.delay):
             return
-        self.last = now
-        fraction = min(max(float(fraction), 0.0), 1.0)
-        elapsed = now - self.start
-        eta = f", about {elapsed * (1 - fraction) / fraction:.0f} s left" if fraction > 0.02 \
-            else ""
-        self.stream.write(f"\r\x1b[Kridecomfort: {label} {100 * fraction:.0f} %{eta}")
-        self.stream.flush()
-        self.shown = True
+        while not self._stop.is_set():
+            self._draw()
+            self._stop.wait(self.interval)
+
+    def _draw(self) -> None:
+        elapsed = time.monotonic() - self.start
+        fraction = self.fraction
+        if fraction is None:
+            text = f"{self.label} ({elapsed:.0f} s)"
+        else:
+            left = (f", about {elapsed * (1 - fraction) / fraction:.0f} s left"
+                    if fraction > 0.02 else "")
+            text = f"{self.label} {100 * fraction:.0f} %{left}"
+        with self._lock:
+            if self._stop.is_set():
+                return
+            with contextlib.suppress(OSError, ValueError):
+                self.stream.write(f"\r\x1b[Kridecomfort: {text}")
+                self.stream.flush()
+                self.shown = True
 
     def close(self) -> None:
+        """Stop redrawing and clear the line."""
+        with self._lock:
+            self._stop.set()
+        self._thread.join(timeout=1.0)
         if self.shown:
-            self.stream.write("\r\x1b[K")
-            self.stream.flush()
+            with contextlib.suppress(OSError, ValueError):
+                self.stream.write("\r\x1b[K")
+                self.stream.flush()
             self.shown = False

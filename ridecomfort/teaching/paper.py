@@ -268,22 +268,41 @@ class PaperReport:
 # -- reading the data ---------------------------------------------------------------
 
 
+#: Largest transcription file read, bytes (the shipped one is about 7 kB).
+MAX_DATA_BYTES = 1_000_000
+
+
 def load_printed(path: str | None = None) -> dict[str, Any]:
-    """The transcription: the shipped data file, or the JSON file at `path`."""
+    """The transcription: the shipped data file, or the JSON file at `path`.
+
+    At most :data:`MAX_DATA_BYTES` are read, whatever the file is (a device
+    or a pipe reports no size); the text must be UTF-8 JSON.
+
+    Raises
+    ------
+    InputError
+        Unreadable, too large, not UTF-8, not valid JSON (nested too deep,
+        an integer of more digits than Python converts), or not of the
+        transcription's shape.
+    """
     if path is None:
         text = resources.files("ridecomfort").joinpath(DATA_FILE).read_text(encoding="utf-8")
         where = DATA_FILE
     else:
-        try:
-            with open(path, encoding="utf-8") as f:
-                text = f.read()
-        except OSError as exc:
-            raise InputError(f"{path}: cannot read the transcription ({exc.strerror})") from None
+        from ..model.vehicle import read_text_capped
+
+        text = read_text_capped(path, MAX_DATA_BYTES, "transcription")
         where = path
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise InputError(f"{where}: not valid JSON: {exc}") from None
+    except RecursionError:
+        raise InputError(f"{where}: not valid JSON for a transcription: nested too deeply") \
+            from None
+    except ValueError as exc:       # an integer of more than 4300 digits
+        raise InputError(f"{where}: not valid JSON for a transcription: "
+                         f"{str(exc).splitlines()[0][:120]}") from None
     problems = _validate(data)
     if problems:
         raise InputError("\n".join(f"{where}: {p}" for p in problems))
