@@ -27,9 +27,16 @@ from .dynamics.frequency import (
 )
 from .dynamics.modes import ModalResult, modes
 from .dynamics.simulate import Response, simulate
-from .dynamics.statespace import StateForm, state_form, to_statespace
+from .dynamics.statespace import StateForm, state_form, to_control, to_statespace
 from .examples import example_names, load_example
-from .exceptions import FormulaError, InputError, RideComfortError, VehicleSpecError
+from .exceptions import (
+    ComputationError,
+    FormulaError,
+    InputError,
+    LiftOffWarning,
+    RideComfortError,
+    VehicleSpecError,
+)
 from .io.formula import parse_formula
 from .io.matrixfile import MatrixFile, read_matrices
 from .model.system import LinearSystem
@@ -57,10 +64,12 @@ __all__ = [
     "AddedMass",
     "Axle",
     "Body",
+    "ComputationError",
     "CrosscheckReport",
     "FormulaError",
     "FrequencyResponse",
     "InputError",
+    "LiftOffWarning",
     "LinearSystem",
     "MatrixFile",
     "Mismatch",
@@ -103,6 +112,7 @@ __all__ = [
     "road_frequency_response",
     "road_psd_response",
     "state_form",
+    "to_control",
     "to_statespace",
     "topology",
     "walk",

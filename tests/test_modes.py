@@ -278,3 +278,64 @@ def test_symbolic_and_energy_systems_give_the_same_modes(name):
         assert_allclose(r.natural_hz, ref.natural_hz, rtol=1e-10)
         assert_allclose(r.damping_ratio, ref.damping_ratio, rtol=1e-9)
         assert r.undamped_dominant == ref.undamped_dominant
+
+
+# -- names ------------------------------------------------------------------------------
+
+_DOF = ("a1.z", "body.z", "body.roll", "body.pitch", "w1L.z", "w1R.z", "axle2.z", "axle2.roll")
+
+
+def _named(**parts):
+    """mode_name for a shape given as {dof: (value, energy share)} (the rest 0)."""
+    from ridecomfort.dynamics.modes import mode_name
+
+    shape = np.zeros(len(_DOF))
+    shares = np.zeros(len(_DOF))
+    for key, (value, share) in parts.items():
+        i = _DOF.index(key.replace("__", "."))
+        shape[i], shares[i] = value, share
+    return mode_name(_DOF, shape, shares)
+
+
+@pytest.mark.parametrize(("parts", "name"), [
+    ({"w1L__z": (1.0, 0.5), "w1R__z": (0.95, 0.48)}, "axle 1 hop"),
+    ({"w1L__z": (1.0, 0.5), "w1R__z": (-0.95, 0.48)}, "axle 1 tramp"),
+    ({"w1L__z": (1.0, 0.97), "w1R__z": (0.05, 0.02)}, "w1L hop"),
+    ({"axle2__z": (1.0, 0.9), "axle2__roll": (0.1, 0.1)}, "axle 2 hop"),       # a solid axle
+    ({"axle2__z": (0.1, 0.1), "axle2__roll": (1.0, 0.9)}, "axle 2 tramp"),
+    ({"body__z": (1.0, 0.95), "body__pitch": (0.1, 0.05)}, "body bounce"),
+    ({"body__z": (0.6, 0.35), "body__pitch": (1.0, 0.6)}, "body pitch with bounce"),
+    ({"body__roll": (1.0, 0.99)}, "body roll"),
+    ({"a1__z": (1.0, 0.9), "body__z": (-0.1, 0.1)}, "a1 bounce"),
+    ({"body__z": (1.0, 0.6), "a1__z": (1.3, 0.4)}, "body bounce with a1"),
+    ({"w1L__z": (1.0, 0.45), "w1R__z": (1.0, 0.45), "body__z": (0.1, 0.1)}, "axle 1 hop"),
+    ({"w1L__z": (1.0, 0.35), "w1R__z": (1.0, 0.35), "body__z": (0.1, 0.3)},
+     "axle 1 hop with body"),
+])
+def test_mode_names_are_read_from_the_dof_names(parts, name):
+    assert _named(**parts) == name
+
+
+def test_a_solid_axle_system_has_hop_and_tramp():
+    """DOF axle1.z and axle1.roll (a colleague's solid axle) name their modes too."""
+    s = system(np.diag([1200.0, 500.0, 80.0, 60.0]), np.zeros((4, 4)),
+               np.diag([6e4, 4e4, 4e5, 2.5e5]), ("body.z", "body.roll", "axle1.z", "axle1.roll"))
+    r = modes(s)
+    assert r.undamped_names == ("body bounce", "body roll", "axle 1 tramp", "axle 1 hop")
+    assert r.shape_text(2) == "axle1.roll +1.00"
+    assert r.to_dict()["undamped"][3]["name"] == "axle 1 hop"
+
+
+def test_shape_text_lists_the_largest_components_with_signs():
+    from ridecomfort.dynamics.modes import shape_text
+
+    text = shape_text(("body.z", "body.pitch", "a1.z"), np.array([-0.5, 1.0, 0.2]),
+                      np.array([0.3, 0.69, 0.01]))
+    assert text == "body.pitch +1.00, body.z -0.50"   # a1.z below 2 % of the energy
+
+
+def test_modal_result_displays_as_a_table():
+    r = modes(bounce_pitch(b=0.01))
+    page = r._repr_html_()
+    assert page.count("<tr>") == 2 + 2 + 2 and "body bounce" in page
+    assert repr(r).startswith("<ModalResult: 2 DOF, undamped ")

@@ -376,3 +376,56 @@ def test_typed_channels_are_named_by_their_text_and_found_by_value():
     assert typed.channels == named.channels == ("body@x=0.5:acc", "a1.z:acc")
     assert np.array_equal(typed.channel(point), named.channel("body@x=0.5:acc"))
     assert np.array_equal(typed.values, named.values)
+
+
+def test_lift_off_is_reported_at_the_first_sample_below_zero_total_force():
+    """The README's bump lifts the front-left wheel off: -8.4 kN dynamic on 4.3 kN static.
+
+    The time reported is the first sample at which the static load of
+    :func:`static_state` plus the dynamic tire-force channel is below zero.
+    """
+    from ridecomfort.dynamics.static import static_state
+    from ridecomfort.exceptions import LiftOffWarning
+
+    v = load_example("car")
+    road = parse_road("bump:height=0.05,length=0.5,start=1")
+    with pytest.warns(LiftOffWarning, match=r"w1L at t = 0\.139 s"):
+        r = simulate(assemble(v), road, vehicle=v, speed=10.0, duration=2.0)
+    loads = static_state(v, warn=False).wheel_loads
+    assert r.static_loads == pytest.approx(loads, rel=1e-9)
+    assert loads["w1L"] == pytest.approx(4275.3, rel=1e-4)
+    assert r.channel("w1L:tire_force").min() == pytest.approx(-8392, rel=1e-3)
+    assert list(r.lift_off) == ["w1L", "w1R", "w2L", "w2R"]
+    for wheel, t in r.lift_off.items():
+        total = loads[wheel] + r.channel(f"{wheel}:tire_force")
+        k = int(np.flatnonzero(total < 0)[0])
+        assert t == r.t[k] and total[k - 1] >= 0
+    assert "lift-off at w1L, w1R, w2L, w2R" in repr(r)
+
+
+def test_no_lift_off_on_a_small_bump():
+    import warnings
+
+    from ridecomfort.exceptions import LiftOffWarning
+
+    v = load_example("car")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", LiftOffWarning)
+        r = simulate(assemble(v), parse_road("bump:height=0.01,length=0.5,start=1"), vehicle=v,
+                     speed=5.0, duration=1.5, dt=0.002)
+    assert r.lift_off == {} and r.lift_off_text() == ""
+    totals = [r.static_loads[w] + r.channel(f"{w}:tire_force") for w in r.static_loads]
+    assert min(float(x.min()) for x in totals) > 0
+
+
+def test_response_summary_and_html():
+    v = load_example("half-car")
+    r = simulate(assemble(v), parse_road("bump:height=0.01,length=0.5,start=1"), vehicle=v,
+                 speed=5.0, duration=1.0, dt=0.002)
+    rows = r.summary(["body.z:acc", "w1:travel"])
+    y = r.channel("body.z:acc")
+    k = int(np.argmax(np.abs(y)))
+    assert rows[0] == {"channel": "body.z:acc", "unit": "m/s²", "peak": y[k], "at_s": r.t[k],
+                       "rms": pytest.approx(float(np.sqrt(np.mean(y**2))), rel=1e-12)}
+    page = r._repr_html_()
+    assert page.count("<tr>") == 1 + len(r.channels) and "w2:tire_force" in page

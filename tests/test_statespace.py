@@ -198,3 +198,43 @@ def test_poles_are_the_eigenvalues_of_minus_L():
         scale = np.linalg.det(s.M) * abs(lam) ** 4
         assert abs(d) < 1e-9 * scale
     assert np.all(poles.real < 0)
+
+
+def test_statespace_carries_the_names_and_python_control_gets_the_same_system():
+    """scipy's StateSpace gets the names as attributes; python-control keeps them itself."""
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.dynamics.statespace import to_control
+    from ridecomfort.examples import load_example
+
+    car = load_example("car")
+    s = assemble(car)
+    outputs = ["body.z:acc", "w1L:tire_force", "body@x=1.2,y=0.4:acc"]
+    ss = to_statespace(s, outputs)
+    sf = state_form(s)
+    assert ss.state_names == sf.states and ss.input_names == sf.input_names
+    assert ss.output_names == tuple(outputs)
+    control = pytest.importorskip("control")
+    cs = to_control(s, outputs)
+    assert isinstance(cs, control.StateSpace) and cs.name == "two-axle car"
+    for a, b in ((cs.A, ss.A), (cs.B, ss.B), (cs.C, ss.C), (cs.D, ss.D)):
+        assert_allclose(np.asarray(a), b, rtol=0, atol=0)
+    # python-control reserves "." for subsystems: written "_" there, nothing else changes
+    assert cs.state_labels == [n.replace(".", "_") for n in sf.states]
+    assert cs.input_labels[:5] == ["h1L", "h1R", "h2L", "h2R", "h1L:rate"]
+    assert cs.output_labels == ["body_z:acc", "w1L:tire_force", "body@x=1_2,y=0_4:acc"]
+    # the same frequency response as the direct solve, through python-control's own evaluation
+    w = 2 * np.pi * 3.0
+    G = np.asarray(cs(1j * w))
+    Hq = np.linalg.solve(s.C - w**2 * s.M + 1j * w * s.B, s.Kh + 1j * w * s.Bh)
+    k = list(s.dof).index("body.z")
+    assert_allclose(G[0, :4] + 1j * w * G[0, 4:], -(w**2) * Hq[k], rtol=1e-9)
+
+
+def test_to_control_without_python_control(monkeypatch):
+    import sys
+
+    from ridecomfort.dynamics.statespace import to_control
+
+    monkeypatch.setitem(sys.modules, "control", None)
+    with pytest.raises(InputError, match="needs python-control"):
+        to_control(quarter_car())

@@ -19,6 +19,8 @@ response uses the same equations in a shifted state without h' in the input
 (:meth:`StateForm.rate_free`, :class:`RateFreeForm`, which says why).
 
 :func:`to_statespace` gives the same system as :class:`scipy.signal.StateSpace`
+(and :func:`to_control` as python-control's ``control.StateSpace``, with the
+names of the states, inputs and outputs)
 ``x' = A x + B u``, ``z = C x + D u`` with ``A = -L``, ``u = [h; h']`` and the
 outputs the caller chooses: DOF displacements (``"body.z"``), velocities
 (``"body.z:vel"``), accelerations (``"body.z:acc"``), any channel name of
@@ -38,7 +40,8 @@ import numpy as np
 from ..exceptions import InputError
 from ..model.system import LinearSystem
 
-__all__ = ["StateForm", "RateFreeForm", "state_form", "to_statespace", "output_map"]
+__all__ = ["StateForm", "RateFreeForm", "state_form", "to_statespace", "to_control",
+           "output_map"]
 
 #: Output groups: every DOF's displacement, velocity or acceleration.
 _GROUPS = {"displacement": "", "velocity": "vel", "acceleration": "acc"}
@@ -285,6 +288,21 @@ def output_map(system: LinearSystem, outputs: Any = "displacement", *, vehicle=N
     return ChannelMatrices(tuple(names), tuple(units), Cq, Cv, Ca, Dh, Dhd)
 
 
+def _statespace_matrices(system: LinearSystem, outputs: Any, vehicle) -> tuple:
+    """A, Bu, Cz, Dz of :func:`to_statespace`, and the state, input and output names."""
+    system = _numeric(system)
+    sf = state_form(system)
+    n_dof = sf.n_dof
+    out = output_map(system, outputs, vehicle=vehicle)
+    Cq, Cv, Ca, Dh, Dhd = out.Cq, out.Cv, out.Ca, out.Dh, out.Dhd
+    A = sf.A
+    Bu = np.hstack([sf.Gh, sf.Ghd])
+    # q'' = A[:n] y + Gh[:n] h + Ghd[:n] h'
+    Cz = np.hstack([Cv, Cq]) + Ca @ A[:n_dof]
+    Dz = np.hstack([Dh, Dhd]) + Ca @ Bu[:n_dof]
+    return A, Bu, Cz, Dz, sf.states, sf.input_names, tuple(out.names)
+
+
 def to_statespace(system: LinearSystem, outputs: Any = "displacement", *, vehicle=None):
     """The system as :class:`scipy.signal.StateSpace` with chosen outputs.
 
@@ -305,20 +323,64 @@ def to_statespace(system: LinearSystem, outputs: Any = "displacement", *, vehicl
     Returns
     -------
     scipy.signal.StateSpace
-        Continuous-time.  The output names in order are
-        ``output_map(system, outputs).names``; the state and input names are
-        :attr:`StateForm.states` and :attr:`StateForm.input_names`.
+        Continuous-time.  scipy's class has no names; they are attached as
+        the attributes ``state_names`` (:attr:`StateForm.states`:
+        ``body.z:vel``, ..., ``body.z``, ...), ``input_names``
+        (:attr:`StateForm.input_names`: ``h1L``, ..., ``h1L:rate``, ...) and
+        ``output_names`` (``output_map(system, outputs).names``).
+
+    See Also
+    --------
+    to_control : the same system as a python-control ``StateSpace``, names included.
     """
     from scipy.signal import StateSpace
 
-    system = _numeric(system)
-    sf = state_form(system)
-    n_dof = sf.n_dof
-    out = output_map(system, outputs, vehicle=vehicle)
-    Cq, Cv, Ca, Dh, Dhd = out.Cq, out.Cv, out.Ca, out.Dh, out.Dhd
-    A = sf.A
-    Bu = np.hstack([sf.Gh, sf.Ghd])
-    # q'' = A[:n] y + Gh[:n] h + Ghd[:n] h'
-    Cz = np.hstack([Cv, Cq]) + Ca @ A[:n_dof]
-    Dz = np.hstack([Dh, Dhd]) + Ca @ Bu[:n_dof]
-    return StateSpace(A, Bu, Cz, Dz)
+    A, Bu, Cz, Dz, states, inputs, names = _statespace_matrices(system, outputs, vehicle)
+    ss = StateSpace(A, Bu, Cz, Dz)
+    ss.state_names, ss.input_names, ss.output_names = states, inputs, names
+    return ss
+
+
+def to_control(system: LinearSystem, outputs: Any = "displacement", *, vehicle=None,
+               name: str | None = None):
+    """The system as a python-control ``StateSpace``, with state, input and output names.
+
+    The matrices of :func:`to_statespace`; python-control (``pip install
+    control``, an optional dependency) keeps the names: states ``body_z:vel``,
+    ..., ``body_z``, ...; inputs ``h1L``, ..., ``h1L:rate``, ...; outputs the
+    channel names.  python-control reserves ``.`` for the signals of
+    subsystems, so every ``.`` of a name is written ``_`` there
+    (``body.z:acc`` is ``body_z:acc``, ``body@x=1.2:acc`` is
+    ``body@x=1_2:acc``).
+
+    Parameters
+    ----------
+    system, outputs, vehicle
+        As :func:`to_statespace`.
+    name : str, optional
+        The system's name in python-control (default the vehicle's name, if
+        the system has one).
+
+    Returns
+    -------
+    control.StateSpace
+
+    Raises
+    ------
+    InputError
+        python-control is not installed.
+    """
+    try:
+        import control
+    except ImportError:
+        raise InputError("to_control: needs python-control, which is not installed "
+                         "(pip install control)") from None
+    A, Bu, Cz, Dz, states, inputs, names = _statespace_matrices(system, outputs, vehicle)
+    if name is None:
+        name = getattr(getattr(system, "vehicle", None), "name", None) or None
+    options = {"name": name} if name else {}
+    def label(names):
+        return [n.replace(".", "_") for n in names]
+
+    return control.ss(A, Bu, Cz, Dz, states=label(states), inputs=label(inputs),
+                      outputs=label(names), **options)
