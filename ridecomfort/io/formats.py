@@ -1,4 +1,18 @@
-"""Matrices for people (text), for machines (JSON) and for papers (LaTeX)."""
+"""Matrices for people (text), for machines (JSON) and for papers (LaTeX).
+
+Structural zeros.  A derivation that sums terms (the energy side's
+expansion, a condensation) leaves round-off where the pattern has no
+member: ``-5.8e-16`` beside entries of ``1e5``.  The displays for people and
+papers (text, LaTeX, HTML) show a numeric entry as ``0`` when
+
+    |a_ij| <= ZERO_RTOL * max(max_k |a_ik|, max_k |a_kj|),
+
+that is below :data:`ZERO_RTOL` (64 machine epsilons, 1.4e-14) of the largest
+entry of its row and of its column: far below any member the plausible
+ranges of the vehicle file allow (their ratios stay above 1e-13), far above
+the round-off of a sum of a few dozen terms.  The JSON, npz, mat and CSV
+exports keep every number as computed.
+"""
 
 from __future__ import annotations
 
@@ -11,9 +25,12 @@ import numpy as np
 if TYPE_CHECKING:
     from ..model.system import LinearSystem
 
-__all__ = ["entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
+__all__ = ["ZERO_RTOL", "structural_zeros", "entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
            "latex_expr", "latex_bmatrix", "latex_text", "html_entry", "html_matrix", "system_html",
            "system_latex_display"]
+
+#: Relative size below which a numeric entry is shown as 0 (module docstring).
+ZERO_RTOL = 64 * float(np.finfo(float).eps)
 
 MATRIX_TITLES = {
     "M": "inertia matrix M",
@@ -32,6 +49,26 @@ def entry_text(value: Any) -> str:
     return str(value)
 
 
+def structural_zeros(mat) -> Any:
+    """A numeric matrix with its round-off at structural zeros set to 0 (module docstring).
+
+    Symbolic matrices (sympy) come back unchanged.
+
+    Returns
+    -------
+    ndarray (a copy) or the matrix given
+    """
+    if not isinstance(mat, np.ndarray) or mat.dtype.kind not in "fi" or mat.size == 0:
+        return mat
+    a = np.asarray(mat, dtype=float)
+    mag = np.abs(a)
+    if a.ndim == 1:
+        scale = np.full(a.shape, mag.max())
+    else:
+        scale = np.maximum(mag.max(axis=1, keepdims=True), mag.max(axis=0, keepdims=True))
+    return np.where(mag <= ZERO_RTOL * scale, 0.0, a)
+
+
 def _grid(mat) -> list[list[Any]]:
     rows, cols = mat.shape
     return [[mat[i, j] for j in range(cols)] for i in range(rows)]
@@ -44,7 +81,7 @@ def matrix_text(mat, rows: tuple[str, ...], cols: tuple[str, ...],
     ``row_breaks`` and ``col_breaks`` are the indices before which a rule is
     drawn (the block boundaries n | p | m).
     """
-    cells = [[entry_text(v) for v in row] for row in _grid(mat)]
+    cells = [[entry_text(v) for v in row] for row in _grid(structural_zeros(mat))]
     name_w = max([len(r) for r in rows] + [1])
     widths = [max([len(c)] + [len(cells[i][j]) for i in range(len(rows))])
               for j, c in enumerate(cols)]
@@ -125,7 +162,8 @@ def _latex_entry(value: Any, digits: int = 6) -> str:
 
 def matrix_latex(mat, digits: int = 6) -> str:
     """A ``bmatrix`` environment; numbers to `digits` significant digits."""
-    rows = [" & ".join(_latex_entry(v, digits) for v in row) for row in _grid(mat)]
+    rows = [" & ".join(_latex_entry(v, digits) for v in row)
+            for row in _grid(structural_zeros(mat))]
     return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
 
 
@@ -212,6 +250,7 @@ def html_entry(value: Any) -> str:
 def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=()) -> str:
     """An HTML table; a rule left of each column in `col_breaks`, above each row in `row_breaks`."""
     esc = html.escape
+    mat = structural_zeros(mat)
 
     def style(i: int | None, j: int | None) -> str:
         rules = []
