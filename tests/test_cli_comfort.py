@@ -224,3 +224,36 @@ def test_help_lists_points_speeds_roads_and_examples(run):
     for text in ("examples:", "ridecomfort comfort --example car --road iso8608:class=C",
                  "--speed 10:30:5", "body:x=X,y=Y", "START:STOP:STEP", "bump:", "iso8608:"):
         assert text in out
+
+
+def test_comfort_csv_and_a_sweep(tmp_path, run):
+    import csv
+
+    path = tmp_path / "c.csv"
+    status, out, err = run("comfort", "--example", "car", "--road", "iso8608:class=C",
+                           "--speed", "10,20", "--output", str(path), "--format", "json")
+    assert status == 0 and err == f"ridecomfort: wrote 2 rows to {path}\n"
+    data = _strict(out)
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    assert rows[0] == ["speed [m/s]", "point", "axis", "weighting", "unit", "a_w [unit]",
+                       "vdv [unit s^0.25]", "mtvv [unit]", "crest_factor",
+                       "factor [1 or m/rad]", "a_v [m/s²]", "comfort"]
+    a_w = data["points"][0]["axes"][0]["a_w"]
+    assert [float(r[5]) for r in rows[1:]] == pytest.approx(a_w, rel=1e-9)
+    assert [r[:5] for r in rows[1:]] == [["10.0", "a1", "z", "Wk", "m/s²"],
+                                         ["20.0", "a1", "z", "Wk", "m/s²"]]
+    assert rows[1][7] == ""          # no MTVV in the frequency domain: an empty cell
+
+
+def test_time_method_default_dt_follows_the_road(run):
+    """At 100 m/s the default ISO 8608 band needs 5.8e-4 s (6 samples per 0.353 m)."""
+    status, out, err = run("comfort", "--example", "half-car", "--road", "iso8608:class=A",
+                           "--speed", "100", "--method", "time", "--duration", "2",
+                           "--format", "json")
+    assert status == 0, err
+    assert _strict(out)["record"]["dt_s"] == pytest.approx(0.00058, rel=1e-12)
+    status, _, err = run("comfort", "--example", "half-car", "--road", "iso8608:class=A",
+                         "--speed", "100", "--method", "time", "--duration", "2", "--dt",
+                         "0.0025")
+    assert status == 2 and "--dt: 0.0025 s samples the road every 0.25 m" in err

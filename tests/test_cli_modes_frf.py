@@ -200,3 +200,70 @@ def test_bad_vehicle_file_exit_2(run, tmp_path):
     status, out, err = run("modes", str(path))
     assert status == 2 and out == ""
     assert "axle[1].tire: must be > 0, got -3.0" in err
+
+
+def _csv(path):
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    return rows[0], rows[1:]
+
+
+def test_modes_csv_has_units_and_every_mode(run, tmp_path):
+    path = tmp_path / "modes.csv"
+    status, out, err = run("modes", "--example", "car", "--output", str(path))
+    assert status == 0 and err == f"ridecomfort: wrote 16 modes to {path}\n"
+    header, rows = _csv(path)
+    ref = modes(assemble(load_example("car")))
+    assert header[:6] == ["kind", "number", "frequency [Hz]", "natural [Hz]", "damping_ratio",
+                          "name"]
+    assert "body.pitch [rad]" in header and "w1L.z [m]" in header
+    undamped = [r for r in rows if r[0] == "undamped"]
+    assert [float(r[2]) for r in undamped] == pytest.approx(list(ref.undamped_hz), rel=1e-9)
+    assert [r[5] for r in undamped] == list(ref.undamped_names)
+    col = header.index("w1L.z [m]")
+    assert [float(r[col]) for r in undamped] == pytest.approx(list(ref.shapes[4]), abs=1e-6)
+    assert len(rows) == len(ref.undamped_hz) + len(ref.damped_hz)
+
+
+def test_frf_csv_plot_and_the_edge_peak(run, tmp_path):
+    pytest.importorskip("matplotlib")
+    path, png = tmp_path / "frf.csv", tmp_path / "frf.svg"
+    status, out, err = run("frf", "--example", "car", "--speed", "20", "--fmin", "2",
+                           "--fmax", "8", "--points", "7", "--output-channel", "body.z",
+                           "--output", str(path), "--plot", str(png))
+    assert status == 0
+    assert err.splitlines() == [f"ridecomfort: wrote the figure to {png}",
+                                f"ridecomfort: wrote 7 frequencies to {path}"]
+    assert png.read_text(encoding="utf-8").lstrip().startswith("<?xml")
+    header, rows = _csv(path)
+    assert header == ["f [Hz]", "|body.z| [m/m]", "body.z:phase [deg]"]
+    assert [float(r[0]) for r in rows] == pytest.approx(list(np.geomspace(2, 8, 7)), rel=1e-9)
+    # above the body's resonance |H| falls: the largest sample is the band's first point
+    assert "(at the band's end: the peak may lie outside it)" in out
+
+
+@pytest.mark.parametrize(("target", "message"), [
+    ("noext", "--plot: '{p}' has no ending to tell the format (.png, .pdf, .svg, ...)"),
+    ("p.xyz", "--plot: unknown format 'xyz' of '{p}' (use .png, .pdf, .svg, ...;"),
+    (".", "--plot: '{p}' is a directory"),
+])
+def test_plot_names_are_checked_before_the_computation(run, tmp_path, target, message):
+    pytest.importorskip("matplotlib")
+    p = tmp_path if target == "." else tmp_path / target
+    status, out, err = run("frf", "--example", "car", "--speed", "20", "--plot", str(p))
+    assert status == 2 and out == "" and len(err.splitlines()) == 1
+    assert message.format(p=p) in err
+
+
+def test_frf_points_are_held_to_the_memory_budget(run):
+    status, _, err = run("frf", "--example", "car", "--speed", "20", "--points", "1000000",
+                         "--max-memory", "50M")
+    assert status == 2
+    assert err.startswith("ridecomfort: error: --points: 1000000 frequencies of 1 channel(s) "
+                          "need about ") and err.rstrip().endswith(
+        "more than the memory budget of 50 MB (--max-memory); use fewer --points or "
+        "--output-channel")
+    status, _, err = run("frf", "--example", "car", "--speed", "20", "--max-memory", "lots")
+    assert status == 2 and "--max-memory: expected a size such as 800M" in err

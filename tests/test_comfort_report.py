@@ -469,3 +469,22 @@ def test_a_statistical_error_that_cannot_be_estimated_is_a_warning(car):
 def test_helpers_refuse_bad_arguments_with_input_errors(car, call, match):
     with pytest.raises(InputError, match=match):
         call(car[1])
+
+
+def test_a_report_prints_as_a_summary_and_displays_as_a_table(car):
+    """print(report) is a table of the figures, not the weighted arrays; HTML for Jupyter."""
+    vehicle, system = car
+    road = iso8608("C", track_width=_width(vehicle))
+    report = comfort_report(system, road, vehicle=vehicle, speed=SPEED,
+                            points=[MassPoint(1), BodyPoint(1.2, 0.4)])
+    text = str(report)
+    lines = text.splitlines()
+    assert len(lines) == 2 + 2 and lines[0].startswith("ride comfort (ISO 2631-1) of two-axle")
+    seat = report.point("a1").axis("z")
+    assert f"{seat.a_w:.4g} m/s²" in lines[2] and "array" not in text
+    assert repr(report) == (f"<ComfortReport frequency at 20 m/s: a1 a_v {report.points[0].a_v:.4g}"
+                            f", body@x=1.2,y=0.4 a_v {report.points[1].a_v:.4g}>")
+    rows = report.table()
+    assert [r["point"] for r in rows] == ["a1", "body@x=1.2,y=0.4"]
+    assert report._repr_html_().count("<tr>") == 1 + len(rows)
+    assert report.lift_off is None       # no time history in the frequency domain

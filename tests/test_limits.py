@@ -166,3 +166,15 @@ def test_refine_peak_finds_the_true_peak_between_the_points():
     assert peak.magnitude > 1.5 * peak.sample_magnitude and not peak.at_edge
     edge = refine_peak(mag, f[:3], mag(f[:3]))
     assert edge.at_edge and edge.frequency_hz == f[2]
+
+
+def test_the_readme_states_every_range_as_declared():
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    table = text.split("#### Plausible ranges of the options", 1)[1].split("\n\n", 3)[2]
+    rows = {line.split("|")[1].strip(): line.split("|")[2].strip()
+            for line in table.splitlines()[2:]}
+    declared = {lim.name: lim.text()
+                for lim in dict.fromkeys(limits.OPTION_LIMITS + road_limits.ROAD_LIMITS)}
+    assert rows == declared

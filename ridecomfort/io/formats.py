@@ -25,7 +25,8 @@ import numpy as np
 if TYPE_CHECKING:
     from ..model.system import LinearSystem
 
-__all__ = ["ZERO_RTOL", "structural_zeros", "entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
+__all__ = ["ZERO_RTOL", "structural_zeros", "entry_text", "matrix_text", "system_text",
+           "system_json", "system_latex", "latex_name",
            "latex_expr", "latex_bmatrix", "latex_text", "html_entry", "html_matrix", "system_html",
            "system_latex_display"]
 
