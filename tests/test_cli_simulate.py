@@ -192,3 +192,28 @@ def test_iso8608_road_gets_the_vehicles_track_width_as_in_the_api(run, tmp_path)
                        speed=20.0, duration=0.5)
         close = np.allclose(roll, ref.q[2], rtol=1e-8, atol=1e-9 * np.abs(ref.q[2]).max())
         assert close == same, width
+
+
+def test_road_lines_and_samples_are_held_to_the_memory_budget(run):
+    code, _, err = run("--example", "car", "--road", "iso8608:class=C,lines=1000000", "--speed",
+                       "10", "--duration", "1", "--max-memory", "100M")
+    assert code == 2 and err == (
+        "ridecomfort: error: --road iso8608: lines: 1000000 harmonic lines need about 257 MB, "
+        "more than the memory budget of 100 MB (--max-memory); use fewer lines\n")
+    code, _, err = run("--example", "car", "--road", BUMP, "--speed", "10", "--duration",
+                       "100", "--max-memory", "20M")
+    assert code == 2 and err.startswith("ridecomfort: error: --duration: 100001 samples need "
+                                        "about ") and "use a shorter --duration or a larger " \
+        "--dt" in err
+    code, _, err = run("--example", "car", "--road", BUMP, "--speed", "10", "--duration", "1",
+                       "--method", "rk45", "--dt", "1e-5", "--max-memory", "20M")
+    assert code == 2 and err.startswith("ridecomfort: error: --dt: 100001 samples need about")
+
+
+def test_plot_shows_the_road_and_says_where_it_wrote(run, tmp_path):
+    pytest.importorskip("matplotlib")
+    path = tmp_path / "r.pdf"
+    code, out, err = run("--example", "half-car", "--road", BUMP, "--speed", "10",
+                         "--duration", "0.5", "--plot", str(path))
+    assert code == 0 and err.splitlines()[0] == f"ridecomfort: wrote the figure to {path}"
+    assert path.read_bytes()[:5] == b"%PDF-"

@@ -169,6 +169,10 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
         if values["n_max"] <= values["n_min"]:
             raise InputError(f"--road iso8608: n_max must be > n_min = {values['n_min']}, "
                              f"got {values['n_max']}")
+        from ..dynamics.resources import require, road_bytes
+
+        require(road_bytes(values["lines"]), what=f"{values['lines']} harmonic lines",
+                option="--road iso8608: lines", remedy="fewer lines")
         tw = values["track_width"] or track_width or DEFAULT_TRACK_WIDTH
         return iso8608(values["class"], seed=values["seed"], tracks=values["tracks"],
                        track_width=tw, n_min=values["n_min"], n_max=values["n_max"],

@@ -37,7 +37,7 @@ from ..exceptions import InputError
 
 __all__ = ["BUDGET_FRACTION", "budget", "default_budget", "format_bytes", "memory_budget",
            "parse_size", "progress", "reporting", "require", "simulate_bytes",
-           "frequency_bytes"]
+           "frequency_bytes", "road_bytes"]
 
 #: Share of the available memory (and of the address space left) one run may plan to use.
 BUDGET_FRACTION = 0.5
@@ -202,6 +202,18 @@ def frequency_bytes(points: float, *, n_dof: int, n_inputs: int, n_outputs: int,
         + 16 * n_outputs + 200 * n_outputs + 8
     work = 16 * chunk * (4 * n_dof * n_dof + 4 * n_dof * n_inputs + 2 * n_outputs * n_dof)
     return float(points) * per + work
+
+
+def road_bytes(lines: float) -> float:
+    """Peak bytes of an ISO 8608 road of `lines` harmonic lines per track (an upper bound).
+
+    Building it holds about a dozen arrays of the lines (frequencies,
+    amplitudes, phases of both tracks, the isotropic coherence), and
+    evaluating it on a grid a chirp z-transform of the lines (complex, an FFT
+    of at least ``lines + 4096`` points and its work arrays): 256 B per line
+    bounds both.
+    """
+    return 256.0 * float(lines) + 16.0 * 4096 * 8
 
 
 # -- progress ------------------------------------------------------------------------------
