@@ -111,7 +111,8 @@ def test_several_problems_on_one_line(tmp_path, capsys):
 def test_example_list_and_print(capsys):
     code, out, _ = run(capsys, "example", "--list")
     assert code == 0
-    assert [line.split()[0] for line in out.splitlines()] == list(example_names())
+    vehicles = out.split("\n\n")[0].splitlines()[1:]  # then the paper's transcriptions
+    assert [line.split()[0] for line in vehicles] == list(example_names())
     code, out, _ = run(capsys, "example", "half-car")
     assert code == 0 and out == example_text("half-car")
 

@@ -14,6 +14,7 @@ examples:
   ridecomfort check --example paper-4-wheel --symbolic
   ridecomfort check car.toml --format json
   ridecomfort check --example paper-4-wheel --against paper-C.json
+  ridecomfort check --against paper:eq5               # the paper's eq. (5), on its vehicle
   ridecomfort check --family 200 --seed 7            # 200 random 4-8 wheel vehicles
 
 exit status: 0 everything agrees, 1 a disagreement, 2 bad input.
@@ -33,7 +34,9 @@ def register(sub) -> None:
     p.add_argument("--against", metavar="MATRICES",
                    help="M, B, C, Kh, Bh to check against the energy derivation of the vehicle: "
                    "a JSON, TOML or LaTeX file (numbers or formulas), an .npz or .mat file, a "
-                   "CSV file of one matrix or a directory of them")
+                   "CSV file of one matrix or a directory of them; or paper:NAME, a matrix the "
+                   "paper prints, shipped with the package (see 'ridecomfort example --list'; "
+                   "without FILE or --example, on the vehicle it is for)")
     p.add_argument("--family", type=_positive_int, metavar="N",
                    help="cross-check N random vehicles (2-4 axles, both models, both added-mass "
                    "kinds, with and without unsprung masses)")
@@ -81,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "
                              "--against with it")
         return _family(args, rtol)
-    vehicle = load_vehicle(args)
+    vehicle = _against_vehicle(args) or load_vehicle(args)
     if args.against is not None:
         from ..derive.crosscheck import check_against
 
@@ -99,17 +102,40 @@ def run(args: argparse.Namespace) -> int:
     return 0 if report.agree else 1
 
 
+def _against_vehicle(args: argparse.Namespace):
+    """The vehicle a ``--against paper:NAME`` is for, when neither FILE nor --example is given."""
+    from ..examples import PAPER_PREFIX, load_example, transcription
+
+    if args.against is None or not args.against.startswith(PAPER_PREFIX) or args.file \
+            or args.example:
+        return None
+    return load_example(transcription(args.against).example)
+
+
 def _read_against(path: str, vehicle):
     """The file of ``--against``, read with the vehicle's symbols and sizes.
 
-    Formulas may use only the vehicle's symbols (a typo is bad input, not a
-    disagreement), and the shapes and names are checked against the vehicle's
-    DOF and inputs before any entry is parsed.
+    ``paper:NAME`` is a transcription shipped with the package
+    (:data:`ridecomfort.examples.TRANSCRIPTIONS`).  Formulas may use only the
+    vehicle's symbols (a typo is bad input, not a disagreement), and the shapes
+    and names are checked against the vehicle's DOF and inputs before any
+    entry is parsed.
     """
     from ..derive.parameters import parameters
+    from ..examples import PAPER_PREFIX, transcription, transcription_file
+    from ..exceptions import InputError
     from ..io.matrixfile import read_matrices
 
     names = {s.name for s in parameters(vehicle, symbolic=True).values}
+    if path.startswith(PAPER_PREFIX):
+        shipped = transcription(path)
+        with transcription_file(path) as file:
+            try:
+                return read_matrices(file, allowed_names=names, dof=vehicle.dof,
+                                     inputs=vehicle.inputs)
+            except InputError as exc:
+                raise InputError(f"{path} is for --example {shipped.example}: "
+                                 f"{exc}") from None
     return read_matrices(path, allowed_names=names, dof=vehicle.dof, inputs=vehicle.inputs)
 
 
