@@ -128,7 +128,7 @@ class _Reader:
             if value != value or abs(value) == float("inf"):
                 self.fail(where, f"expected a finite number, got {value}")
                 return sympy.nan
-            number = repr(value)
+            number = repr(float(value))  # a numpy float64 too (its repr names its type)
         elif isinstance(value, int):
             if value.bit_length() > 4096:
                 self.fail(where, "number too large: more than 4096 bits")
