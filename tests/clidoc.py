@@ -21,6 +21,9 @@ One mechanism for both documents (``tests/test_readme.py``,
   them, every block of the document whose info string names a file
   (````` ```toml file=car.toml `````) is written there, so ``ridecomfort
   check car.toml`` runs on the file the document shows.
+- A block whose info string names an output (````` ```csv output=hc/C.csv `````)
+  shows a file the console block before it writes: the file must hold
+  exactly the lines shown (no ``...``).
 - ``COLUMNS`` is fixed at :data:`COLUMNS` while a command runs, so argparse's
   usage lines (``$ ridecomfort matrices --help``) wrap the same everywhere.
 
@@ -186,13 +189,39 @@ def run_command(line: str) -> Run:
     return Run(status, out.getvalue(), err.getvalue())
 
 
-def run_block(cmds: list[str], text_files: dict[str, str]) -> list[Run]:
-    """Run the commands of one block, in order, in a fresh directory holding `text_files`."""
+def run_block(cmds: list[str], text_files: dict[str, str], *,
+              read: tuple[str, ...] = ()) -> tuple[list[Run], dict[str, list[str]]]:
+    """Run the commands of one block, in order, in a fresh directory holding `text_files`.
+
+    Returns the runs and the lines of each file named in `read` (relative to
+    that directory) as the commands left it; a file not written is an error.
+    """
     with tempfile.TemporaryDirectory(prefix="ridecomfort-doc-") as tmp:
         for name, content in text_files.items():
             Path(tmp, name).write_text(content, encoding="utf-8")
         with contextlib.chdir(tmp):
-            return [run_command(c) for c in cmds]
+            runs = [run_command(c) for c in cmds]
+        written = {}
+        for name in read:
+            path = Path(tmp, name)
+            if not path.is_file():
+                raise FileNotFoundError(f"{name}: not written by {'; '.join(cmds)}")
+            written[name] = tidy(path.read_text(encoding="utf-8").split("\n"))
+        return runs, written
+
+
+def outputs(text: str) -> list[tuple[int, str, list[str], list[str]]]:
+    """(line number, file, lines shown, commands of the console block before) per output block."""
+    out = []
+    cmds: list[str] | None = None
+    for b in blocks(text):
+        if b.kind == "console":
+            cmds = [c for c, _ in commands(b.lines)]
+        elif "output" in b.attrs:
+            if cmds is None:
+                raise ValueError(f"line {b.lineno}: an output block with no console block before")
+            out.append((b.lineno, b.attrs["output"], b.lines, cmds))
+    return out
 
 
 # -- comparing -------------------------------------------------------------------------------
@@ -303,21 +332,28 @@ def update(path: Path) -> None:
     lines = text.split("\n")
     namespace: dict = {"__name__": path.stem}
     out: list[str] = []
+    last: list[str] = []
     i = 0
     while i < len(lines):
         out.append(lines[i])
         m = _FENCE.match(lines[i])
         i += 1
-        if not m or m.group(3).split()[:1] not in (["console"], ["pycon"]):
+        words = m.group(3).split() if m else []
+        written = [w.split("=", 1)[1] for w in words[1:] if w.startswith("output=")]
+        if not m or (words[:1] not in (["console"], ["pycon"]) and not written):
             continue
         indent, ticks = m.group(1), m.group(2)
         start = i
         while lines[i].strip() != ticks:
             i += 1
         block = [line[len(indent):] for line in lines[start:i]]
-        if m.group(3).split()[0] == "console":
+        if written:
+            new = run_block(last, text_files, read=(written[0],))[1][written[0]]
+            out += [(indent + line).rstrip() for line in new]
+        elif words[0] == "console":
             cmds = commands(block)
-            runs = run_block([c for c, _ in cmds], text_files)
+            last = [c for c, _ in cmds]
+            runs, _ = run_block(last, text_files)
             for (cmd, want), result in zip(cmds, runs, strict=True):
                 new = regenerate(want, result.shown)
                 if result.status != expected_status(new):

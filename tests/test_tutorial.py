@@ -37,7 +37,7 @@ def test_the_tutorial_has_both_kinds_of_block():
 
 @pytest.mark.parametrize("lineno, cmds", CONSOLE, ids=[f"line{n}" for n, _ in CONSOLE])
 def test_console_block(lineno, cmds):
-    runs = run_block([c for c, _ in cmds], files(TEXT))
+    runs, _ = run_block([c for c, _ in cmds], files(TEXT))
     for (line, want), result in zip(cmds, runs, strict=True):
         where = f"docs/tutorial.md line {lineno}: {line}"
         assert result.status == expected_status(want), f"{where} exited {result.status}"

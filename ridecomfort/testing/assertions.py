@@ -24,7 +24,14 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+# sympy, the energy side and the report are imported here rather than at the first call:
+# the first example of a hypothesis test would pay for them and miss its deadline.
+import sympy  # noqa: F401
+
+from ..cli.check import report_text
+from ..derive import energy  # noqa: F401  (check_against derives through it)
 from ..derive.crosscheck import DEFAULT_RTOL, CrosscheckReport, check_against
+from ..derive.parameters import parameters
 from ..exceptions import InputError
 from ..io.matrixfile import MATRIX_KEYS, MatrixFile, matrices_from_dict, read_matrices
 from ..model.vehicle import Vehicle, load
@@ -101,9 +108,6 @@ def assert_matches_derivation(
     ...     print(str(failure).splitlines()[-3])
       C[body.z, body.pitch] in [c22]: given 4762, derived 4752
     """
-    from ..cli.check import report_text
-    from ..derive.parameters import parameters
-
     v = _vehicle(vehicle)
     names = {s.name for s in parameters(v, symbolic=True).values}
     if isinstance(matrices, MatrixFile):
