@@ -130,10 +130,10 @@ def test_the_vehicle_file_runs_as_written_and_shows_every_key():
     from ridecomfort.model.schema import TABLES
 
     (shown,) = [b for b in blocks(_section("The vehicle file")) if b.kind == "toml"
-                and b.attrs.get("file") == "my-car.toml"]
+                and b.attrs.get("file") == "my-van.toml"]
     text = "\n".join(shown.lines)
     vehicle = loads(text)
-    assert vehicle.spatial and vehicle.unsprung and len(vehicle.added_masses) == 2
+    assert vehicle.spatial and vehicle.unsprung and len(vehicle.added_masses) == 3
     assert crosscheck(vehicle).agree
     keys = set(re.findall(r"^#? ?(\w+) = ", text, flags=re.M))
     assert {k.name for keys_ in TABLES.values() for k in keys_} - {"mount"} <= keys

@@ -105,6 +105,12 @@ def test_the_options_are_honoured(d):
         assert m["kind"] == "multi_point" and len(m["mount"]) == 2 and "name" not in m
 
 
+@given(vehicle_dicts(model="spatial", unsprung=True, elements=False, max_added=3))
+def test_the_papers_elements_only(d):
+    assert all({"anti_roll", "anti_roll_lever_ratio", "kind"}.isdisjoint(a) for a in d["axle"])
+    assert all("on" not in m for m in d.get("added_mass", ()))
+
+
 def test_an_unknown_option_is_an_error_at_once():
     with pytest.raises(TypeError, match="max_axle"):
         vehicles(max_axle=3)

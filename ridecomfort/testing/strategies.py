@@ -8,7 +8,9 @@ reduced model and with or without tire damping on unsprung masses, axle
 numbers other than the position in the file, one-point added masses (a seat
 on one spring) and multi-point ones (a power unit on 3-5 mounts, plane 2-5),
 free-text names, and gravity (standard, another planet's, none, or the
-default).  Every option can be fixed instead of drawn.
+default); and the elements beyond the paper (CONTRACT.md sections 3 and 5):
+anti-roll bars with their lever ratios, solid (beam) axles, and added masses
+carried by other added masses.  Every option can be fixed instead of drawn.
 
 Related values are drawn together (an axle's data in one go, a mass with its
 mounts), so a failing example shrinks to a small vehicle: 2 axles, no added
@@ -64,7 +66,7 @@ def _damping(lo: float, hi: float) -> st.SearchStrategy[float]:
 
 @st.composite
 def axle_dicts(draw, *, spatial: bool, unsprung: bool, lever: bool = True,
-               rigid_tires: bool = True) -> dict[str, Any]:
+               rigid_tires: bool = True, bar: bool = True) -> dict[str, Any]:
     """One ``[[axle]]`` table.
 
     Parameters
@@ -76,6 +78,9 @@ def axle_dicts(draw, *, spatial: bool, unsprung: bool, lever: bool = True,
     rigid_tires : bool, optional
         In the reduced model, a tire may be rigid (``inf``) or left out (the
         same); else it is elastic whenever it is given.
+    bar : bool, optional
+        In the spatial model, sometimes an anti-roll bar (N m/rad), with a
+        lever ratio of its own when `lever` is set.
     """
     d: dict[str, Any] = {
         "x": draw(_scaled(-5.0, 5.0)),
@@ -97,6 +102,10 @@ def axle_dicts(draw, *, spatial: bool, unsprung: bool, lever: bool = True,
         d["tire"] = draw(_scaled(5e4, 3e6))
     elif draw(st.booleans()):
         d["tire"] = draw(st.one_of(st.just(math.inf), _scaled(5e4, 3e6)))
+    if spatial and bar and draw(st.booleans()):
+        d["anti_roll"] = draw(_scaled(1e3, 3e5))
+        if lever and draw(st.booleans()):
+            d["anti_roll_lever_ratio"] = draw(_scaled(0.4, 1.5))
     return d
 
 
@@ -152,8 +161,8 @@ def added_mass_dicts(draw, *, spatial: bool, kind: str | None = None,
 def _vehicle_dict(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | None = None,
                   unsprung: bool | None = None, max_added: int = 2, kind: str | None = None,
                   levers: bool = True, rigid_tires: bool = True, gravity: float | None = None,
-                  numbered: bool = True, named: bool = True,
-                  max_mounts: int = 5) -> dict[str, Any]:
+                  numbered: bool = True, named: bool = True, max_mounts: int = 5,
+                  elements: bool = True) -> dict[str, Any]:
     """A valid description as a plain mapping, shaped like the TOML file.
 
     Parameters
@@ -181,6 +190,11 @@ def _vehicle_dict(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
         Sometimes give the vehicle and its added masses free-text names.
     max_mounts : int, optional
         Most mounts of a multi-point mass.
+    elements : bool, optional
+        Also the elements beyond the paper (default): anti-roll bars and a
+        solid axle (spatial model; a solid axle with unsprung masses), added
+        masses carried by an earlier added mass.  False: the paper's elements
+        only.
 
     Returns
     -------
@@ -193,7 +207,7 @@ def _vehicle_dict(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
     unsprung = draw(st.booleans()) if unsprung is None else unsprung
     n_axles = draw(st.integers(min_value=min_axles, max_value=max_axles))
     axles = [draw(axle_dicts(spatial=spatial, unsprung=unsprung, lever=levers,
-                             rigid_tires=rigid_tires)) for _ in range(n_axles)]
+                             rigid_tires=rigid_tires, bar=elements)) for _ in range(n_axles)]
     xs = [a["x"] for a in axles]
     assume(max(xs) - min(xs) > 0.5)  # a wheelbase: pitch needs two axle positions
     if numbered and draw(st.booleans()):
@@ -209,6 +223,10 @@ def _vehicle_dict(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
     if not named:
         for a in added:
             a.pop("name", None)
+    if elements and spatial and unsprung and draw(st.booleans()):
+        _solid(draw, axles[draw(st.integers(0, n_axles - 1))])
+    if elements:
+        _carried(draw, added, spatial)
     d: dict[str, Any] = {"model": model, "unsprung": unsprung, "body": body, "axle": axles}
     if named and draw(st.booleans()):
         d["name"] = draw(_NAME)
@@ -219,6 +237,36 @@ def _vehicle_dict(draw, *, min_axles: int = 2, max_axles: int = 4, model: str | 
     if added:
         d["added_mass"] = added
     return d
+
+
+def _solid(draw, axle: dict[str, Any]) -> None:
+    """Make `axle` a solid beam: the mass of its two wheels, its springs inboard of its tires."""
+    axle["kind"] = "solid"
+    mass = axle.pop("unsprung_mass")
+    axle.update(axle_mass=2 * mass, axle_roll_inertia=draw(_scaled(5.0, 500.0)),
+                spring_half_track=axle["half_track"] * draw(_scaled(0.4, 0.9)))
+
+
+def _carried(draw, added: list[dict[str, Any]], spatial: bool) -> None:
+    """Put some added masses on an earlier one (no cycles), as the schema allows."""
+    carriers: set[int] = set()
+    for i, am in enumerate(added):
+        if not i or not draw(st.booleans()):
+            continue
+        c = draw(st.integers(0, i - 1))
+        carrier = added[c]
+        if carrier["kind"] == "one_point" and am["kind"] == "multi_point":
+            continue  # a point carries no rigid body
+        if c not in carriers:  # named once, uniquely: it is referred to by its name
+            carrier["name"] = f"{carrier.get('name', 'mass')} #{c + 1}"
+            carriers.add(c)
+        am["on"] = carrier["name"]
+        if carrier["kind"] == "one_point":  # it moves as a point: what it carries sits at its CG
+            am["x"] = 0.0
+            if spatial:
+                am["y"] = 0.0
+    names = [a["name"] for a in added if "name" in a]
+    assume(len(set(names)) == len(names) or not any("on" in a for a in added))
 
 
 vehicle_dicts = st.composite(_vehicle_dict)
