@@ -186,6 +186,17 @@ def test_readme_doctests():
     assert result.attempted >= 20 and result.failed == 0
 
 
+def _slug(heading: str) -> str:
+    """GitHub's anchor of a heading: lower case, punctuation dropped, spaces made '-'."""
+    return re.sub(r"[^\w\- ]", "", heading.strip().lower()).replace(" ", "-")
+
+
+def test_every_link_within_the_readme_has_its_heading():
+    anchors = {_slug(h) for h in re.findall(r"^#+ (.*)$", TEXT, flags=re.M)}
+    links = set(re.findall(r"\]\(#([^)]+)\)", TEXT))
+    assert links and links - anchors == set()
+
+
 # -- the Quickstart ------------------------------------------------------------------------------
 
 
