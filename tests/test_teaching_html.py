@@ -217,12 +217,24 @@ def assert_offline(text: str, page: Page) -> None:
 
 
 def test_docstring_examples():
+    """The examples of the html package's modules, and of the teaching layer's others."""
     import doctest
+    import importlib
+    import pkgutil
 
-    import ridecomfort.teaching.html as module
+    import ridecomfort.teaching as teaching
+    import ridecomfort.teaching.html as package
 
-    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted >= 4 and result.failed == 0
+    attempted: dict[str, int] = {}
+    failed = 0
+    for pkg in (package, teaching):
+        for info in pkgutil.iter_modules(pkg.__path__):
+            module = importlib.import_module(f"{pkg.__name__}.{info.name}")
+            result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+            attempted[pkg.__name__] = attempted.get(pkg.__name__, 0) + result.attempted
+            failed += result.failed
+    assert failed == 0
+    assert attempted[package.__name__] >= 4 and attempted[teaching.__name__] >= 12
 
 
 # -- formulas ---------------------------------------------------------------------------------
@@ -531,6 +543,31 @@ def test_explain_page_names_a_differing_entry(explained):
     assert f"C[{ex.system.dof[1]}, {ex.system.dof[5]}]" in row.text
     formal_text = plain(formula_html(float(C[1, 5])))
     assert formal_text in row.text and "✗ FAIL" in page.by_id["crosscheck"].text
+
+
+def test_explain_page_refuses_another_vehicles_report(explained):
+    """A report on other matrices is bad input with the parameter's name, not a ValueError."""
+    from ridecomfort.derive.assembly import assemble
+    from ridecomfort.derive.energy import derive_system
+    from ridecomfort.exceptions import InputError
+
+    truck = load_example("truck-8-wheel")
+    formal = assemble(truck)
+    C = formal.C.copy()
+    C[0, 15] += 1.0
+    report = compare(replace(formal, C=C), derive_system(truck))
+    with pytest.raises(InputError, match=r"^crosscheck: expected reports on this vehicle"):
+        explain_page(explained["half-car"], crosscheck=report)
+
+
+def test_page_formulas_use_the_parameter_tables_names():
+    """The pages name symbols from the table: a name the bare symbol would not get shows."""
+    from ridecomfort.teaching.elements import SymbolName
+    from ridecomfort.teaching.html import Formulas
+
+    fm = Formulas({sympy.Symbol("c1"): SymbolName("k", "s1")})
+    assert fm(2 * c1 * a1) == f"2{NNB}{v('a', '1')}{NNB}{v('k', 's1')}"
+    assert formula_html(2 * c1 * a1) == f"2{NNB}{v('a', '1')}{NNB}{v('c', '1')}"
 
 
 def test_explain_page_only_some_blocks():

@@ -33,14 +33,26 @@ def register(sub) -> None:
         "section 6 with every member traced to the element it comes from.",
         epilog=EPILOG, formatter_class=formatter())
     add_vehicle_arguments(p)
-    p.add_argument("--block", action="append", default=[], metavar="NAME",
-                   help="show only this submatrix (c22, m11, b32, ...); repeatable")
+    p.add_argument("--block", action="append", default=[], metavar="NAME", type=_block,
+                   help="show only this submatrix (c22, m11, b32, ...: [mbc][123][123]); "
+                   "repeatable")
     p.add_argument("--method", choices=("formal", "lagrange"), default="formal",
                    help="whose matrices: the block assembly (default) or the energy derivation")
     add_format_argument(p, ("text", "markdown", "latex", "html"))
     p.add_argument("-o", "--output", metavar="FILE",
                    help="write the output to FILE instead of standard output")
     p.set_defaults(run=run)
+
+
+def _block(text: str) -> str:
+    """A submatrix name of the paper, any case: ``C22`` -> ``c22``."""
+    from ..teaching.explain import BLOCK_NAMES
+
+    name = text.strip().lower()
+    if name not in BLOCK_NAMES:
+        raise argparse.ArgumentTypeError(f"expected a submatrix name like c22, m11 or b32, got "
+                                         f"{text!r}")
+    return name
 
 
 def run(args: argparse.Namespace) -> int:
@@ -58,10 +70,19 @@ def run(args: argparse.Namespace) -> int:
         text = ex.to_latex()
     else:
         text = ex.to_text()
-    if args.output:
-        from ..teaching.html import save
-
-        save(text, args.output)
-    else:
-        sys.stdout.write(text)
+    emit(text, args.output)
     return 0
+
+
+def emit(text: str, output: str | None) -> None:
+    """Write `text` to standard output, or to the file of ``-o/--output``."""
+    if not output:
+        sys.stdout.write(text)
+        return
+    from ..exceptions import InputError
+    from ..teaching.html import save
+
+    try:
+        save(text, output)
+    except InputError as exc:  # the library names its parameter, the command line its option
+        raise InputError(f"-o/--output: {str(exc).partition(': ')[2]}") from None
