@@ -50,6 +50,7 @@ from hypothesis import strategies as st
 
 import lagrange
 import ridecomfort as rc
+from ridecomfort.cli.roadspec import parse_road
 
 # -- markers and limits ------------------------------------------------------------
 
@@ -491,7 +492,6 @@ def test_b2_five_thousand_digit_integers(ride, tmp_path, where):
     assert_handled(o)
 
 
-@xfail("Vehicle.from_dict: repr() of a 5000-digit int in the message raises ValueError")
 def test_b2_five_thousand_digit_integer_api():
     d = rc.load_example("car").to_dict()
     d["body"]["mass"] = 10**5000
@@ -619,9 +619,7 @@ def _api_misuse():
     }
 
 
-@pytest.mark.parametrize("case", failing(
-    list(_api_misuse()), {"crosscheck-None", "check_against-None"},
-    "wrong types reach numpy/attribute access: AttributeError, TypeError, MemoryError"))
+@pytest.mark.parametrize("case", list(_api_misuse()))
 def test_b11_api_misuse_raises_the_package_errors(case):
     call = _api_misuse()[case]
     with pytest.raises(rc.RideComfortError):
@@ -690,16 +688,23 @@ def _axles_toml(count: int) -> str:
     return head + "".join(axle.format(x=2.0 - 0.5 * j) for j in range(count))
 
 
-_ISOLATED_FILES["long.toml"] = lambda: _axles_toml(250)
+_ISOLATED_FILES["long.toml"] = lambda: _axles_toml(100)
+_ISOLATED_FILES["too-long.toml"] = lambda: _axles_toml(250)
 
 
-@xfail("assembly._fill builds a dense (elements x N*N) array: O(N^3) memory, 1.9 GiB for "
-       "250 axles")
-@pytest.mark.parametrize("case", [_case("axles-250", "frf", "@long.toml", "--speed", 20,
+@pytest.mark.parametrize("case", [_case("axles-100", "frf", "@long.toml", "--speed", 20,
                                         "--points", 2, "--format", "json", timeout=60)])
-def test_d1_many_axles_fit_in_memory(pool, case):
+def test_d1_the_most_axles_allowed_fit_in_memory(pool, case):
+    """100 axles (the schema's limit): the assembly is O(members) in memory, not O(N^3)."""
     data = assert_ok(pool.get(case), json_output=True)
     assert len(data["frequency_hz"]) == 2
+
+
+@pytest.mark.parametrize("case", [_case("axles-250", "frf", "@too-long.toml", "--speed", 20,
+                                        "--points", 2, "--format", "json", timeout=60)])
+def test_d1_more_axles_are_refused_with_the_limit(pool, case):
+    line = assert_handled(pool.get(case))
+    assert "axle: at most 100 allowed" in line
 
 
 _SIZES = {
@@ -845,7 +850,6 @@ def test_e1_comfort_sweep_from_walking_pace_to_100(ride, example_name, road_clas
     assert len(a_w) == 199 and min(a_w) > 0
 
 
-@xfail("Vehicle.from_dict refuses numpy integers (np.float64 is accepted)")
 def test_e2_numpy_integers_are_numbers():
     d = rc.load_example("car").to_dict()
     d["body"]["mass"] = np.int64(1250)
@@ -1040,7 +1044,6 @@ def test_g7_no_endless_numbers_in_messages(ride, argv):
     assert not re.search(r"\d{30,}", line), line
 
 
-@xfail("the exponent limit spells out 100**100 in full")
 def test_g7_formula_exponent_message(ride, tmp_path):
     f = against_file(tmp_path, "2**100**100")
     line = assert_handled(ride("check", "--example", "paper-4-wheel", "--against", f))
@@ -1104,7 +1107,6 @@ def _all_finite(system) -> bool:
                for k in ("M", "B", "C", "Kh", "Bh"))
 
 
-@xfail("extreme values in a vehicle mapping overflow (OverflowError) or give inf/NaN matrices")
 @settings(max_examples=30, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(st.tuples(st.sampled_from(_CAR_LEAVES), _EXTREME_VALUES), min_size=1,
                 max_size=3))
@@ -1149,8 +1151,6 @@ def road_specs(draw) -> str:
 _CAR_SYSTEM = rc.assemble(rc.load_example("car"))
 
 
-@xfail("rc.parse_road is deprecated (it moved to ridecomfort.cli.roadspec): its "
-       "DeprecationWarning is a warning this test refuses; the road specs themselves pass")
 @settings(max_examples=40, suppress_health_check=[HealthCheck.too_slow])
 @given(road_specs())
 @example("bump:height=0.05,length=0.5,start=1e308")
@@ -1159,7 +1159,7 @@ def test_fuzz_road_specs(spec):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            road = rc.parse_road(spec)
+            road = parse_road(spec)
             response = rc.simulate(_CAR_SYSTEM, road, speed=10.0, duration=0.3, dt=0.005)
         except rc.RideComfortError:
             return

@@ -157,6 +157,12 @@ def _show(v: Any) -> str:
     return str(v)
 
 
+def _check_vehicle(vehicle: Any) -> None:
+    if not isinstance(vehicle, Vehicle):
+        raise InputError(f"vehicle: must be a Vehicle (ridecomfort.load, load_example, "
+                         f"Vehicle.from_dict), got {type(vehicle).__name__}")
+
+
 def check_rtol(rtol: Any) -> float:
     """`rtol` as a float in :data:`RTOL_RANGE`, or an InputError naming the rule."""
     try:
@@ -393,6 +399,7 @@ def crosscheck(vehicle: Vehicle, *, symbolic: bool = False, rtol: float = DEFAUL
     from .assembly import assemble
     from .energy import derive_system
 
+    _check_vehicle(vehicle)
     rtol = check_rtol(rtol)
     formal = assemble(vehicle, symbolic=symbolic)
     derived = derive_system(vehicle, symbolic=symbolic, kinematics=kinematics)
@@ -426,10 +433,14 @@ def check_against(vehicle: Vehicle, matrix_file, *,
     CrosscheckReport
         ``formal`` in each mismatch is the file's value.
     """
-    from ..io.matrixfile import align
+    from ..io.matrixfile import MatrixFile, align
     from .energy import derive_system
     from .parameters import parameters
 
+    _check_vehicle(vehicle)
+    if not isinstance(matrix_file, MatrixFile):
+        raise InputError(f"matrix_file: must be a MatrixFile (ridecomfort.read_matrices), got "
+                         f"{type(matrix_file).__name__}")
     rtol = check_rtol(rtol)
     given = align(matrix_file, vehicle.dof, vehicle.inputs)
     symbolic = bool(given.free_symbols)

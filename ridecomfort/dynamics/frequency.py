@@ -45,6 +45,7 @@ from ..model.validate import positive
 from ..model.vehicle import Vehicle
 from .fit import vehicle_of
 from .limits import FREQUENCY, POINTS
+from .resources import frequency_block
 from .statespace import output_map
 
 __all__ = [
@@ -227,8 +228,10 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
     Notes
     -----
     ``H(w) = (C - w^2 M + i w B)^-1 (Kh + i w Bh)``, a batched
-    :func:`numpy.linalg.solve` over blocks of :data:`CHUNK` frequencies (so
-    the work arrays stay ``(CHUNK, n_dof, n_dof)`` for any number of points).
+    :func:`numpy.linalg.solve` over blocks of frequencies
+    (:func:`~ridecomfort.dynamics.resources.frequency_block`: at most 256, and
+    at most 64 MB of work), so the work arrays stay bounded for any number of
+    points and any vehicle.
     """
     if system.symbolic:
         system = system.numeric()
@@ -237,8 +240,9 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
                        (system.M, system.B, system.C, system.Kh, system.Bh))
     out = output_map(system, outputs, vehicle=vehicle)
     H = np.empty((f.size, len(out.names), Kh.shape[1]), dtype=complex)
-    for lo in range(0, f.size, CHUNK):
-        fk = f[lo:lo + CHUNK]
+    block = frequency_block(len(system.dof), len(system.inputs), len(out.names))
+    for lo in range(0, f.size, block):
+        fk = f[lo:lo + block]
         iw = (2j * np.pi * fk)[:, None, None]
         dyn = C[None] + iw * B[None] + (iw**2) * M[None]
         rhs = Kh[None] + iw * Bh[None]
@@ -251,7 +255,7 @@ def frequency_response(system: LinearSystem, freqs_hz: Any, *,
                                    f"f = {bad:g} Hz (an undamped natural frequency, or a free "
                                    f"rigid-body mode at 0 Hz)") from None
         Cy = out.Cq[None] + iw * out.Cv[None] + (iw**2) * out.Ca[None]
-        H[lo:lo + CHUNK] = Cy @ Hq + out.Dh[None] + iw * out.Dhd[None]
+        H[lo:lo + block] = Cy @ Hq + out.Dh[None] + iw * out.Dhd[None]
     if not np.isfinite(H).all():
         raise ComputationError("frequency response: a result is not finite (on valid input; "
                                "please report this with the vehicle)")

@@ -189,19 +189,34 @@ def simulate_bytes(samples: float, *, n_dof: int, n_inputs: int, n_channels: int
     return 8.0 * (samples * per + fixed)
 
 
+#: Largest block of frequencies solved at once, and the most bytes one block's work may take.
+MAX_BLOCK, BLOCK_BYTES = 256, 64 << 20
+
+
+def _block_work(n_dof: int, n_inputs: int, n_outputs: int) -> int:
+    """Bytes of work per frequency of a block: a few (n_dof, n_dof) complex arrays."""
+    return 16 * (4 * n_dof * n_dof + 4 * n_dof * n_inputs + 2 * n_outputs * n_dof)
+
+
+def frequency_block(n_dof: int, n_inputs: int, n_outputs: int) -> int:
+    """How many frequencies a frequency response solves at once: at most :data:`MAX_BLOCK`,
+    and no more than :data:`BLOCK_BYTES` of work (a large vehicle solves fewer at a time)."""
+    return max(1, min(MAX_BLOCK, BLOCK_BYTES // _block_work(n_dof, n_inputs, n_outputs)))
+
+
 def frequency_bytes(points: float, *, n_dof: int, n_inputs: int, n_outputs: int,
-                    n_tracks: int = 2, chunk: int = 256) -> float:
+                    n_tracks: int = 2) -> float:
     """Peak bytes of a frequency response at `points` frequencies (an upper bound).
 
     The responses kept (complex, per output and input, and per track after
     the wheelbase filter), their magnitude and phase, and the lists of a
-    JSON text (about 100 B per number); the solves run in chunks of `chunk`
-    frequencies, each holding a few ``(chunk, n_dof, n_dof)`` complex arrays.
+    JSON text (about 100 B per number); the solves run in blocks of
+    :func:`frequency_block` frequencies (fewer when there are fewer points).
     """
     per = 16 * (n_outputs * n_inputs + n_inputs * n_tracks + 2 * n_outputs * n_tracks) \
         + 16 * n_outputs + 200 * n_outputs + 8
-    work = 16 * chunk * (4 * n_dof * n_dof + 4 * n_dof * n_inputs + 2 * n_outputs * n_dof)
-    return float(points) * per + work
+    block = min(max(int(points), 1), frequency_block(n_dof, n_inputs, n_outputs))
+    return float(points) * per + block * _block_work(n_dof, n_inputs, n_outputs)
 
 
 def road_bytes(lines: float) -> float:

@@ -119,8 +119,18 @@ def measure(tree: Node, text: str) -> TreeSize:
 
 
 def _show_number(value) -> str:
+    """A number for a message: in full up to 15 digits, else its size (never hundreds)."""
     value = Fraction(value)
-    return str(value.numerator) if value.denominator == 1 else f"{float(value):g}"
+    if value.denominator == 1:
+        n = value.numerator
+        if abs(n) < 10**15:
+            return str(n)
+        digits = int(abs(n).bit_length() * 0.30103) + 1
+        return f"a number of about {digits} digits"
+    try:
+        return f"{float(value):g}"
+    except OverflowError:
+        return "a number beyond double range"
 
 
 def _combine(node: Node, parts: list[tuple], text: str) -> tuple:

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -29,6 +30,10 @@ from .vehicle import AddedMass, Axle, Body, Mount, Vehicle
 
 __all__ = ["Quantity", "Key", "TABLES", "QUANTITIES", "LIMITS", "GRAVITY", "parse", "dump_toml"]
 
+try:                                   # numpy's bool is no number either (not a Real)
+    from numpy import bool_ as np_bool
+except ImportError:                    # pragma: no cover - numpy is a dependency
+    np_bool = bool
 MODELS = ("spatial", "plane")
 KINDS = ("one_point", "multi_point")
 #: Standard gravity, m/s² (ISO 80000-3), the default of the ``gravity`` key.
@@ -274,7 +279,7 @@ class _Parser:
                 return None
             return spec.default if default is _MISSING else default
         raw = data[key]
-        if isinstance(raw, bool) or not isinstance(raw, int | float):
+        if isinstance(raw, bool | np_bool) or not isinstance(raw, numbers.Real):
             self.fail(where, "must be a number", raw)
             return None
         try:
@@ -445,11 +450,12 @@ class _Parser:
         number = j
         if "number" in d:
             v = d["number"]
-            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 10_000:
+            if isinstance(v, bool | np_bool) or not isinstance(v, numbers.Integral) \
+                    or not 1 <= v <= 10_000:
                 self.fail(f"{path}.number", "must be a whole number from 1 to 10000", v)
                 ok = False
             else:
-                number = v
+                number = int(v)
         if not ok:
             return None
         if not spatial:
@@ -596,7 +602,8 @@ class _Parser:
 
 def _show(value: Any) -> str:
     if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**30:
-        return f"an integer of {len(str(abs(value)))} digits"
+        digits = int(abs(value).bit_length() * math.log10(2)) + 1     # no str(): 4300-digit cap
+        return f"an integer of about {digits} digits"
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
