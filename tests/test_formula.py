@@ -224,7 +224,7 @@ REFUSED = [
     ("0**-1", r"column 2: division by zero"),
     ("9**9**9**9", r"column 5: exponent 387420489 is larger than 100"),
     # a number of 30 digits is shown by its size, not spelled out (issue 12, G7)
-    ("2**2**2**99", r"column 5: exponent a number of about 30 digits is larger than 100"),
+    ("2**2**2**99", r"column 5: exponent a number of 30 digits is larger than 100"),
     ("c1**101", r"column 3: exponent 101 is larger than 100"),
     ("((c1**10)**10)**10", r"column 15: expands to degree 1000, over the degree limit 100"),
     ("x ** -y ** 2", r"column 3: the exponent must be a number"),

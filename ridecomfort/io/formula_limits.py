@@ -125,8 +125,10 @@ def _show_number(value) -> str:
         n = value.numerator
         if abs(n) < 10**15:
             return str(n)
-        digits = int(abs(n).bit_length() * 0.30103) + 1
-        return f"a number of about {digits} digits"
+        bits = abs(n).bit_length()
+        if bits < 14000:                            # str() is exact below its 4300-digit cap
+            return f"a number of {len(str(abs(n)))} digits"
+        return f"a number of about {int(bits * 0.30103) + 1} digits"
     try:
         return f"{float(value):g}"
     except OverflowError:

@@ -602,8 +602,10 @@ class _Parser:
 
 def _show(value: Any) -> str:
     if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**30:
-        digits = int(abs(value).bit_length() * math.log10(2)) + 1     # no str(): 4300-digit cap
-        return f"an integer of about {digits} digits"
+        bits = abs(value).bit_length()
+        if bits < 14000:                            # str() is exact below its 4300-digit cap
+            return f"an integer of {len(str(abs(value)))} digits"
+        return f"an integer of about {int(bits * math.log10(2)) + 1} digits"
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
 
