@@ -140,7 +140,7 @@ def test_own_matrix_exponential_against_exact_values_and_scipy():
     """simulate's numpy-only expm (Higham 2005, Padé 13) is as accurate as scipy's."""
     from scipy.linalg import expm
 
-    from ridecomfort.dynamics.simulate import _expm
+    from ridecomfort.dynamics.expm import expm as _expm
 
     # exact values: a rotation (skew matrix), a diagonal, a nilpotent Jordan block, zero
     for angle in (1e-3, 0.7, 3.0, 50.0):
