@@ -24,7 +24,7 @@ from reference_model import reference
 
 import ridecomfort.derive.assembly as assembly
 import ridecomfort.derive.parameters as params
-import ridecomfort.model.schema as schema
+import ridecomfort.model.reader as reader
 from ridecomfort import Vehicle
 from ridecomfort.derive.crosscheck import COMPARED, crosscheck
 from ridecomfort.derive.family import random_vehicle_dict
@@ -180,14 +180,14 @@ def test_random_vehicles_equal_the_reference(seed):
 
 def test_a_reader_that_drops_the_lever_ratio_fools_the_cross_check_not_the_reference(
         monkeypatch):
-    real = schema._Parser.number
+    real = reader._Parser.number
 
     def drop_lever(self, data, path, table, key, **kw):
         if key == "lever_ratio":
             return 1.0
         return real(self, data, path, table, key, **kw)
 
-    monkeypatch.setattr(schema._Parser, "number", drop_lever)
+    monkeypatch.setattr(reader._Parser, "number", drop_lever)
     v = _vehicle(UNSPRUNG)
     assert v.axles[0].lever_ratio == 1.0
     assert crosscheck(v).agree                  # both sides read the same wrong description
@@ -197,13 +197,13 @@ def test_a_reader_that_drops_the_lever_ratio_fools_the_cross_check_not_the_refer
 
 def test_a_reader_that_swaps_left_and_right_fools_the_cross_check_not_the_reference(
         monkeypatch):
-    real = schema._Parser.number
+    real = reader._Parser.number
 
     def mirror(self, data, path, table, key, **kw):
         v = real(self, data, path, table, key, **kw)
         return -v if key == "y" and v is not None else v       # seats moved to the other side
 
-    monkeypatch.setattr(schema._Parser, "number", mirror)
+    monkeypatch.setattr(reader._Parser, "number", mirror)
     v = _vehicle(UNSPRUNG)
     assert crosscheck(v).agree
     with pytest.raises(AssertionError):

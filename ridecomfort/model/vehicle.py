@@ -2,9 +2,9 @@
 
 A description is read from TOML (:func:`load`, :func:`loads`) or from a plain
 mapping (:meth:`Vehicle.from_dict`) into frozen dataclasses.  Every rule of
-the description is checked there, once, by :mod:`ridecomfort.model.schema`
-(each key's unit, rule and plausible range), and all problems of one
-description are reported together in a single :class:`VehicleSpecError`
+the description is checked there, once, by :mod:`ridecomfort.model.reader`
+against :mod:`ridecomfort.model.schema` (each key's unit, rule and plausible
+range), and all problems of one description are reported together in a single :class:`VehicleSpecError`
 whose lines each start with the key's path (``axle[2].tire: must be > 0,
 got -3.0``).  Indices in paths are 1-based, as in the DOF names.
 
@@ -210,7 +210,7 @@ class Vehicle:
         VehicleSpecError
             Listing every problem found, each starting with the key's path.
         """
-        from .schema import parse
+        from .reader import parse
 
         return parse(data)
 
@@ -277,7 +277,7 @@ class Vehicle:
 
     def to_toml(self) -> str:
         """The description as TOML text that :func:`loads` reads back."""
-        from .schema import dump_toml
+        from .writer import dump_toml
 
         return dump_toml(self.to_dict())
 
