@@ -4,9 +4,9 @@ A description is read from TOML (:func:`load`, :func:`loads`) or from a plain
 mapping (:meth:`Vehicle.from_dict`) into frozen dataclasses.  Every rule of
 the description is checked there, once, by :mod:`ridecomfort.model.reader`
 against :mod:`ridecomfort.model.schema` (each key's unit, rule and plausible
-range), and all problems of one description are reported together in a single :class:`VehicleSpecError`
-whose lines each start with the key's path (``axle[2].tire: must be > 0,
-got -3.0``).  Indices in paths are 1-based, as in the DOF names.
+range), and all problems of one description are reported together in a
+single :class:`VehicleSpecError` whose lines each start with the key's
+path (``axle[2].tire: must be > 0, got -3.0``).  Indices in paths are 1-based, as in the DOF names.
 
 This is all the two derivations share: the numbers as read from the file
 (springs at their own axes, lever ratios, tires, positions), the names of
