@@ -14,7 +14,7 @@ from ridecomfort.derive.assembly import assemble
 from ridecomfort.derive.crosscheck import check_against
 from ridecomfort.examples import example_names, load_example
 from ridecomfort.exceptions import InputError
-from ridecomfort.io import exports
+from ridecomfort.io import readback
 from ridecomfort.io.exports import write_csv, write_export, write_mat, write_npz
 from ridecomfort.io.matrixfile import MATRIX_KEYS, read_matrices
 
@@ -253,7 +253,7 @@ def test_a_compressed_mat_may_inflate_only_so_far(tmp_path, monkeypatch):
     path = tmp_path / "z.mat"
     scipy.io.savemat(path, {"C": np.zeros((300, 300))}, do_compression=True)
     assert path.stat().st_size < 10_000  # 720 kB of zeros, compressed
-    monkeypatch.setattr(exports, "MAX_INFLATED_BYTES", 100_000)
+    monkeypatch.setattr(readback, "MAX_INFLATED_BYTES", 100_000)
     with pytest.raises(InputError, match=r"compressed variables inflate to more than 100000 "
                        r"bytes"):
         read_matrices(path)

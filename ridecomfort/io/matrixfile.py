@@ -3,16 +3,16 @@
 The matrices of ``M q'' + B q' + C q = Kh h + Bh h'`` (C-1) from a paper, from
 another program or from this one, in any of these formats:
 
-=========  ==================================  =======================================
+=========  ==================================  ========================================
 format     recognised by                       read by
-=========  ==================================  =======================================
+=========  ==================================  ========================================
 JSON       ``.json``                           this module (the keys below)
 TOML       ``.toml``                           this module (the keys below)
 LaTeX      ``.tex``, ``.latex``                :mod:`ridecomfort.io.latex`
-CSV        ``.csv``, or a directory of them    :mod:`ridecomfort.io.exports`
-NumPy      ``.npz``                            :mod:`ridecomfort.io.exports`
-MATLAB     ``.mat`` (v6, v7; not v4, v7.3)      :mod:`ridecomfort.io.exports`
-=========  ==================================  =======================================
+CSV        ``.csv``, or a directory of them    :mod:`ridecomfort.io.readback`
+NumPy      ``.npz``                            :mod:`ridecomfort.io.readback`
+MATLAB     ``.mat`` (v6, v7; not v4, v7.3)      :mod:`ridecomfort.io.readback`
+=========  ==================================  ========================================
 
 Any other name is recognised by its content: a zip archive is ``.npz``, a
 ``MATLAB`` header is ``.mat``, ``\begin{`` is LaTeX, else JSON and then TOML.
@@ -213,10 +213,10 @@ def _read_latex(data: bytes, source: str, stem: str) -> tuple[Any, str]:
 
 def _read_export(fmt: str):
     def read(data: bytes, source: str, stem: str) -> tuple[Any, str]:
-        from . import exports
+        from . import readback
 
-        reader = {"csv": exports.csv_matrices, "npz": exports.npz_matrices,
-                  "mat": exports.mat_matrices}[fmt]
+        reader = {"csv": readback.csv_matrices, "npz": readback.npz_matrices,
+                  "mat": readback.mat_matrices}[fmt]
         return reader(data, source=source, stem=stem), fmt
 
     return read
@@ -354,7 +354,7 @@ def read_matrices(
         raise InputError("matrices file: an empty path")
     p = Path(path)
     if p.is_dir():
-        from .exports import csv_directory_matrices
+        from .readback import csv_directory_matrices
 
         data, fmt = csv_directory_matrices(p), "csv"
     else:
