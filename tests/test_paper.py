@@ -12,7 +12,8 @@ import sympy as sp
 from ridecomfort.exceptions import InputError
 from ridecomfort.io.formula import parse_formula
 from ridecomfort.io.matrixfile import read_matrices
-from ridecomfort.teaching.paper import check_paper, load_printed, paper_vehicle, reading
+from ridecomfort.teaching.paper import check_paper, reading
+from ridecomfort.teaching.printed import load_printed, paper_vehicle
 
 S = sp.Symbol
 

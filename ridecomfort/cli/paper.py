@@ -36,7 +36,8 @@ def register(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..teaching.paper import check_paper, load_printed
+    from ..teaching.paper import check_paper
+    from ..teaching.printed import load_printed
 
     report = check_paper(load_printed(args.data))
     if args.format == "json":

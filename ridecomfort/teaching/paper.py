@@ -6,9 +6,10 @@ the whole C of the 4-wheel reduced model; eq. (6), ``[c11]``, ``[c21]``,
 (9), the first column of ``[c22]``, the start of ``[c33]``, ``[c32]`` and
 ``[c23]`` of the 8-wheel model with unsprung masses; and a table of the
 submatrix sizes.  They are transcribed as printed in
-``ridecomfort/data/paper-printed.json`` (shipped with the package), with the
-vehicle each matches, and :func:`check_paper` compares every printed entry
-with :func:`ridecomfort.derive.energy.derive_system` of that vehicle, exactly:
+``ridecomfort/data/paper-printed.json`` (shipped with the package, read by
+:mod:`ridecomfort.teaching.printed`), with the vehicle each matches, and
+:func:`check_paper` compares every printed entry with
+:func:`ridecomfort.derive.energy.derive_system` of that vehicle, exactly:
 
 ``agrees``
     the printed entry equals the derived one (the difference expands to 0);
@@ -32,19 +33,16 @@ wrong) makes it fail (exit 1).
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
-from importlib import resources
 from typing import Any
 
 from ..exceptions import InputError
 from ..model.vehicle import Vehicle
+from .printed import load_printed, paper_vehicle, validate_printed
 
-__all__ = ["PrintedEntry", "PrintedMatrix", "SizeEntry", "PaperReport", "load_printed",
-           "paper_vehicle", "check_paper", "DATA_FILE", "reading"]
+__all__ = ["PrintedEntry", "PrintedMatrix", "SizeEntry", "PaperReport", "check_paper",
+           "reading"]
 
-#: The transcription, inside the package.
-DATA_FILE = "data/paper-printed.json"
 NOT_PRINTED = "..."
 _MARK = {"agrees": "=", "agrees in part": "~", "differs": "X", "not printed": "."}
 _PLURAL = {"agrees": "agree", "agrees in part": "agree in part", "differs": "differ",
@@ -265,132 +263,6 @@ class PaperReport:
         return "\n".join(out) + "\n"
 
 
-# -- reading the data ---------------------------------------------------------------
-
-
-#: Largest transcription file read, bytes (the shipped one is about 7 kB).
-MAX_DATA_BYTES = 1_000_000
-
-
-def load_printed(path: str | None = None) -> dict[str, Any]:
-    """The transcription: the shipped data file, or the JSON file at `path`.
-
-    At most :data:`MAX_DATA_BYTES` are read, whatever the file is (a device
-    or a pipe reports no size); the text must be UTF-8 JSON.
-
-    Raises
-    ------
-    InputError
-        Unreadable, too large, not UTF-8, not valid JSON (nested too deep,
-        an integer of more digits than Python converts), or not of the
-        transcription's shape.
-    """
-    if path is None:
-        text = resources.files("ridecomfort").joinpath(DATA_FILE).read_text(encoding="utf-8")
-        where = DATA_FILE
-    else:
-        from ..model.vehicle import read_text_capped
-
-        text = read_text_capped(path, MAX_DATA_BYTES, "transcription")
-        where = path
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"{where}: not valid JSON: {exc}") from None
-    except RecursionError:
-        raise InputError(f"{where}: not valid JSON for a transcription: nested too deeply") \
-            from None
-    except ValueError as exc:       # an integer of more than 4300 digits
-        raise InputError(f"{where}: not valid JSON for a transcription: "
-                         f"{str(exc).splitlines()[0][:120]}") from None
-    problems = _validate(data)
-    if problems:
-        raise InputError("\n".join(f"{where}: {p}" for p in problems))
-    return data
-
-
-def _validate(data: Any) -> list[str]:
-    """Problems with the shape of a transcription, one line each, with the key's path."""
-    import re
-
-    out: list[str] = []
-
-    def need(obj: Any, key: str, kind: type | tuple, path: str) -> Any:
-        if not isinstance(obj, dict) or key not in obj:
-            out.append(f"{path}.{key}: required")
-            return None
-        if not isinstance(obj[key], kind):
-            out.append(f"{path}.{key}: expected {getattr(kind, '__name__', kind)}, got "
-                       f"{type(obj[key]).__name__}")
-            return None
-        return obj[key]
-
-    if not isinstance(data, dict):
-        return [f"expected a JSON object, got {type(data).__name__}"]
-    vehicles = need(data, "vehicles", dict, "") or {}
-    for key, spec in vehicles.items():
-        need(spec, "about", str, f"vehicles.{key}")
-        need(spec, "example", str, f"vehicles.{key}")
-        if isinstance(spec, dict) and not isinstance(spec.get("replace", {}), dict):
-            out.append(f"vehicles.{key}.replace: expected an object")
-
-    def grid(spec: dict, path: str) -> None:
-        rows = need(spec, "printed", list, path)
-        for r, row in enumerate(rows or [], start=1):
-            if not isinstance(row, list) or not all(isinstance(x, str) for x in row):
-                out.append(f"{path}.printed[{r}]: expected a list of strings")
-
-    for k, spec in enumerate(need(data, "matrices", list, "") or [], start=1):
-        path = f"matrices[{k}]"
-        for key in ("id", "equation", "title", "vehicle"):
-            need(spec, key, str, path)
-        if isinstance(spec, dict):
-            if spec.get("vehicle") not in vehicles:
-                out.append(f"{path}.vehicle: not among vehicles, got {spec.get('vehicle')!r}")
-            block = spec.get("block")
-            if block is not None and not (isinstance(block, str) and
-                                          re.fullmatch(r"c[123][123]", block)):
-                out.append(f"{path}.block: expected null or c11 .. c33, got {block!r}")
-            grid(spec, path)
-            for m, mp in enumerate(spec.get("misprints", []), start=1):
-                for key in ("row", "col"):
-                    need(mp, key, int, f"{path}.misprints[{m}]")
-                need(mp, "reading", str, f"{path}.misprints[{m}]")
-    sizes = need(data, "sizes", dict, "")
-    if sizes is not None:
-        need(sizes, "vehicle", str, "sizes")
-        values = need(sizes, "values", dict, "sizes") or {}
-        if not all(isinstance(v, int) for v in values.values()):
-            out.append("sizes.values: expected whole numbers")
-        for k, line in enumerate(need(sizes, "printed", list, "sizes") or [], start=1):
-            if not (isinstance(line, list) and len(line) == 3 and all(isinstance(x, str)
-                                                                       for x in line)
-                    and re.fullmatch(r"c[123][123]", line[0])
-                    and all(x.isdigit() or x in values or x == "p" for x in line[1:])):
-                out.append(f"sizes.printed[{k}]: expected [block, rows, cols] like "
-                           f"['c12', 'n', '3'], got {line!r}")
-        for m, mp in enumerate(sizes.get("misprints", []), start=1):
-            need(mp, "item", int, f"sizes.misprints[{m}]")
-            need(mp, "reading", str, f"sizes.misprints[{m}]")
-    return out
-
-
-def paper_vehicle(key: str, data: dict[str, Any]) -> Vehicle:
-    """The vehicle the data file calls `key`: a built-in example, with keys replaced."""
-    from ..examples import example_names, load_example
-
-    spec = data["vehicles"].get(key)
-    if spec is None:
-        raise InputError(f"vehicle: unknown {key!r}; the data file defines "
-                         f"{', '.join(data['vehicles'])}")
-    if spec.get("example") not in example_names():
-        raise InputError(f"vehicles.{key}.example: expected a built-in example, got "
-                         f"{spec.get('example')!r}")
-    description = load_example(spec["example"]).to_dict()
-    description.update(spec.get("replace", {}))
-    return Vehicle.from_dict(description)
-
-
 def _parse(text: str, allowed, where: str):
     """(expression or None, partial): None for '...'; a trailing '+ ...' marks a part."""
     from ..io.formula import parse_formula
@@ -586,7 +458,7 @@ def check_paper(data: dict[str, Any] | None = None) -> PaperReport:
     ----------
     data : dict, optional
         The transcription (default: the shipped ``ridecomfort/data/paper-printed.json``,
-        :func:`load_printed`).
+        :func:`ridecomfort.teaching.printed.load_printed`).
 
     Returns
     -------
@@ -596,7 +468,7 @@ def check_paper(data: dict[str, Any] | None = None) -> PaperReport:
     if data is None:
         data = load_printed()
     else:
-        problems = _validate(data)
+        problems = validate_printed(data)
         if problems:
             raise InputError("\n".join(f"transcription: {p}" for p in problems))
     cache: dict = {}
