@@ -204,10 +204,10 @@ def test_quickstart_has_exactly_two_commands_and_what_next_follows():
     quick = _section("Quickstart")
     commands = [line for b in blocks(quick) if b.kind == "sh" for line in b.lines if line.strip()]
     assert len(commands) == 2
-    assert commands[0].startswith("python3 -m venv") and commands[0].endswith("ridecomfort check")
+    assert commands[0].startswith("python3 -m venv") and commands[0].endswith("ridecomfort summary")
     assert "'.[test]'" in commands[1] and commands[1].endswith("pytest -q")
     shown = [b for b in blocks(quick) if b.kind == "console"]
-    assert [b.lines[0] for b in shown] == ["$ ridecomfort check"]  # its output, run above
+    assert [b.lines[0] for b in shown] == ["$ ridecomfort summary"]  # its output, run above
     after = TEXT.split("\n## Quickstart\n", 1)[1].split("\n## ")[1]
     assert after.startswith("What next\n") and len(after.splitlines()) < 30
 

@@ -24,6 +24,7 @@ __all__ = ["main"]
 
 #: Subcommand modules, in the order ``--help`` lists them.
 COMMANDS = (
+    "summary",
     "matrices",
     "check",
     "equations",
@@ -40,6 +41,7 @@ COMMANDS = (
 
 _EPILOG = """\
 examples:
+  ridecomfort summary                       # the 8-wheel truck: cross-check, loads, modes
   ridecomfort check                         # the 8-wheel truck: block pattern = Lagrange?
   ridecomfort matrices                      # the built-in 8-wheel truck, formal assembly
   ridecomfort matrices --example paper-4-wheel --symbolic
