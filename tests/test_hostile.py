@@ -555,7 +555,6 @@ def test_b5_plot_format_unknown(ride, tmp_path, command):
     assert_handled(o, mentions=("--plot",))
 
 
-@xfail("check --family --seed -1: numpy's ValueError from default_rng")
 def test_b6_negative_seed(ride):
     assert_handled(ride("check", "--family", 3, "--seed", -1), mentions=("--seed",))
 

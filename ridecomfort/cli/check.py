@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
+from .cluster import CLUSTER_HELP, add_cluster_arguments, client_for, positive_int, progress_bar
 from .common import add_format_argument, add_vehicle_arguments, formatter, load_vehicle, print_json
 
 EPILOG = """\
@@ -15,6 +15,13 @@ examples:
   ridecomfort check car.toml --format json
   ridecomfort check --example paper-4-wheel --against paper-C.json
   ridecomfort check --family 200 --seed 7            # 200 random 4-8 wheel vehicles
+  ridecomfort check --family 100000 --workers 2      # on a local Dask cluster
+
+--family N: vehicle k of the family of seed S is drawn from its own numpy
+generator, SeedSequence(S).spawn(k)[k - 1], so the family is the same in one
+process, in chunks or on a cluster, and so is the report.
+
+{cluster}
 
 exit status: 0 everything agrees, 1 a disagreement, 2 bad input.
 """
@@ -26,7 +33,7 @@ def register(sub) -> None:
         description="Compare M, B, C, Kh, Bh from the paper's block pattern with those derived "
         "from the energies by Lagrange's equation, entry by entry; or check matrices from a "
         "paper or another program (--against); or a family of random vehicles (--family).",
-        epilog=EPILOG, formatter_class=formatter())
+        epilog=EPILOG.format(cluster=CLUSTER_HELP), formatter_class=formatter())
     add_vehicle_arguments(p)
     p.add_argument("--symbolic", action="store_true",
                    help="compare exactly in the symbols of CONTRACT.md section 6")
@@ -34,26 +41,17 @@ def register(sub) -> None:
                    help="M, B, C, Kh, Bh to check against the energy derivation of the vehicle: "
                    "a JSON, TOML or LaTeX file (numbers or formulas), an .npz or .mat file, a "
                    "CSV file of one matrix or a directory of them")
-    p.add_argument("--family", type=_positive_int, metavar="N",
+    p.add_argument("--family", type=positive_int, metavar="N",
                    help="cross-check N random vehicles (2-4 axles, both models, both added-mass "
                    "kinds, with and without unsprung masses)")
-    p.add_argument("--seed", type=int, default=0, help="seed of --family (default 0)")
+    p.add_argument("--seed", type=int, default=0, help="seed of --family, >= 0 (default 0)")
     p.add_argument("--axles", default="2:4", metavar="LO:HI",
                    help="axle counts of --family (default 2:4, i.e. 4 to 8 wheels)")
     p.add_argument("--rtol", type=float, default=None,
                    help="numeric tolerance, scaled per entry by sqrt(d_i d_j) (default 1e-9)")
+    add_cluster_arguments(p)
     add_format_argument(p, ("text", "json"))
     p.set_defaults(run=run)
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
-    return value
 
 
 def _axle_range(text: str) -> tuple[int, int]:
@@ -81,6 +79,9 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "
                              "--against with it")
         return _family(args, rtol)
+    if args.workers is not None or args.scheduler is not None:
+        raise InputError("--workers and --scheduler: only with --family (one vehicle is "
+                         "checked in this process)")
     vehicle = load_vehicle(args)
     if args.against is not None:
         from ..derive.crosscheck import check_against
@@ -147,66 +148,45 @@ def _val(v) -> str:
 
 
 def _family(args: argparse.Namespace, rtol: float) -> int:
-    from ..derive.crosscheck import crosscheck
-    from ..derive.family import random_vehicles
+    from ..derive.campaign import check_family
+    from ..derive.family import check_seed
 
     axles = _axle_range(args.axles)
-    rows: dict[tuple[str, str, int], list] = {}
-    failures = []
-    tty = sys.stderr.isatty()
-    start = time.perf_counter()
-    for k, vehicle in enumerate(random_vehicles(args.family, seed=args.seed, axles=axles), 1):
-        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol)
-        key = (vehicle.model, "unsprung" if vehicle.unsprung else "reduced", len(vehicle.axles))
-        row = rows.setdefault(key, [0, 0, 0.0, 0])
-        row[0] += 1
-        row[1] += report.agree
-        row[2] = max(row[2], report.max_deviation)
-        row[3] = max(row[3], len(vehicle.dof))
-        if not report.agree:
-            failures.append((len(vehicle.dof), k, vehicle, report))
-        _progress(k, args.family, start, tty)
-    if tty:
-        sys.stderr.write("\n")
-    elapsed = time.perf_counter() - start
+    seed = check_seed(args.seed, "--seed")
+    with client_for(args) as client:
+        result = check_family(args.family, seed=seed, axles=axles, symbolic=args.symbolic,
+                              rtol=rtol, client=client, progress=progress_bar("vehicles"))
     if args.format == "json":
-        print_json({
-            "agree": not failures, "vehicles": args.family, "seed": args.seed,
-            "failed": len(failures),
-            "classes": [{"model": m, "wheels": u, "axles": a, "count": r[0], "agree": r[1],
-                         "max_deviation": r[2], "max_dof": r[3]}
-                        for (m, u, a), r in sorted(rows.items())],
-            "smallest_failure": failures and min(failures, key=lambda f: f[:2])[2].to_toml()
-            or None,
-        })
-        return 1 if failures else 0
-    out = [f"cross-check of {args.family} random vehicles (seed {args.seed}, "
-           f"{axles[0]}-{axles[1]} axles, {'symbolic' if args.symbolic else 'numeric'}) "
-           f"in {elapsed:.1f} s", "",
+        print_json(result.to_dict())
+        return 0 if result.agree else 1
+    sys.stdout.write(family_text(result))
+    return 0 if result.agree else 1
+
+
+def family_text(result) -> str:
+    """The text report of a campaign: a table per class, then the smallest failing vehicle."""
+    where = f" on {result.workers} workers" if result.workers > 1 else ""
+    lo, hi = result.axles
+    out = [f"cross-check of {result.count} random vehicles (seed {result.seed}, {lo}-{hi} "
+           f"axles, {'symbolic' if result.symbolic else 'numeric'}) in "
+           f"{result.seconds:.1f} s{where}", "",
            f"{'model':<8} {'wheels':<9} {'axles':>5} {'count':>6} {'agree':>6} "
            f"{'max DOF':>8} {'max dev':>9}"]
-    for (m, u, a), r in sorted(rows.items()):
-        out.append(f"{m:<8} {u:<9} {a:>5} {r[0]:>6} {r[1]:>6} {r[3]:>8} {r[2]:>9.1e}")
+    for c in result.classes:
+        out.append(f"{c.model:<8} {c.wheels:<9} {c.axles:>5} {c.count:>6} {c.agree:>6} "
+                   f"{c.max_dof:>8} {c.max_deviation:>9.1e}")
     out.append("")
-    if failures:
-        _, k, vehicle, report = min(failures, key=lambda f: f[:2])
-        out.append(f"DISAGREE: {len(failures)} of {args.family} vehicles; the smallest failing "
-                   f"one (vehicle {k}, {len(vehicle.dof)} DOF):")
+    failure = result.smallest_failure
+    if failure is not None:
+        out.append(f"DISAGREE: {result.failed} of {result.count} vehicles; the smallest "
+                   f"failing one (vehicle {failure.index + 1}, {failure.n_dof} DOF):")
         out.append("")
-        out.append(vehicle.to_toml())
-        out += [f"# {m}" for m in report.mismatches]
+        out.append(failure.toml)
+        out += [f"# {m}" for m in failure.problems]
+        if result.failed > 1:
+            shown = ", ".join(str(k + 1) for k in result.failing_indices)
+            more = "" if result.failed <= len(result.failing_indices) else ", ..."
+            out.append(f"# failing vehicles: {shown}{more}")
     else:
-        out.append(f"AGREE: all {args.family} vehicles")
-    sys.stdout.write("\n".join(out) + "\n")
-    return 1 if failures else 0
-
-
-def _progress(done: int, total: int, start: float, tty: bool) -> None:
-    if not tty:
-        return
-    width = 30
-    filled = int(width * done / total)
-    rate = done / max(time.perf_counter() - start, 1e-9)
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} "
-                     f"({rate:.1f} vehicles/s)")
-    sys.stderr.flush()
+        out.append(f"AGREE: all {result.count} vehicles")
+    return "\n".join(out) + "\n"

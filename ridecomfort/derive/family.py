@@ -4,8 +4,16 @@ Draws valid descriptions (CONTRACT.md section 3) over the whole class the
 description allows: 2-4 axles (or any range), both models, with and without
 unsprung masses, one-point and multi-point added masses with 2-5 mounts,
 lever ratios, zero and non-zero dampers, rigid and elastic tires in the
-reduced model, and gravity (standard, other planets', none).  Seeded with
-:class:`numpy.random.Generator`, so a family is reproducible from its seed.
+reduced model, and gravity (standard, other planets', none).
+
+Seeding.  Vehicle k of the family with seed S (0-based here; ``check
+--family`` prints it 1-based) is drawn from its own generator,
+``numpy.random.default_rng(SeedSequence(S, spawn_key=(k,)))``, which is
+``SeedSequence(S).spawn(k + 1)[k]``: numpy's rule for independent child
+streams.  So vehicle k is the same whether the family is drawn in one loop,
+in chunks, or on the workers of a cluster in any order
+(:mod:`ridecomfort.derive.campaign`), and any one vehicle can be drawn alone
+(:func:`family_vehicle`).
 """
 
 from __future__ import annotations
@@ -15,9 +23,11 @@ from typing import Any
 
 import numpy as np
 
+from ..exceptions import InputError
 from ..model.vehicle import Vehicle
 
-__all__ = ["random_vehicle_dict", "random_vehicles"]
+__all__ = ["random_vehicle_dict", "random_vehicles", "family_vehicle", "vehicle_rng",
+           "check_seed"]
 
 
 def _u(rng: np.random.Generator, lo: float, hi: float) -> float:
@@ -111,11 +121,67 @@ def random_vehicle_dict(rng: np.random.Generator, *, axles: tuple[int, int] = (2
     return d
 
 
-def random_vehicles(count: int, *, seed: int | None = 0, axles: tuple[int, int] = (2, 4),
-                    max_added: int = 3) -> Iterator[Vehicle]:
-    """`count` random valid vehicles, reproducible from `seed`."""
-    rng = np.random.default_rng(seed)
-    for k in range(count):
-        d = random_vehicle_dict(rng, axles=axles, max_added=max_added)
-        d["name"] = f"random vehicle {k + 1} (seed {seed})"
-        yield Vehicle.from_dict(d)
+def check_seed(seed: object, where: str = "seed") -> int:
+    """A family seed: a whole number >= 0 (numpy's SeedSequence entropy).
+
+    Raises
+    ------
+    InputError
+        Not a whole number, or negative.
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise InputError(f"{where}: must be a whole number >= 0, got {seed!r}")
+    return int(seed)
+
+
+def vehicle_rng(seed: int, index: int) -> np.random.Generator:
+    """The generator of vehicle `index` (0-based) of the family `seed` (module docstring).
+
+    ``numpy.random.default_rng(SeedSequence(seed, spawn_key=(index,)))``, the
+    same stream as ``SeedSequence(seed).spawn(index + 1)[index]``.
+    """
+    return np.random.default_rng(np.random.SeedSequence(check_seed(seed),
+                                                        spawn_key=(int(index),)))
+
+
+def family_vehicle(index: int, *, seed: int = 0, axles: tuple[int, int] = (2, 4),
+                   max_added: int = 3) -> Vehicle:
+    """Vehicle `index` (0-based) of the random family `seed`, drawn alone.
+
+    Parameters
+    ----------
+    index : int
+        Its place in the family, >= 0 (``check --family`` prints ``index + 1``).
+    seed : int, optional
+        The family's seed, >= 0.
+    axles, max_added
+        As :func:`random_vehicle_dict`; part of what defines the family.
+
+    Returns
+    -------
+    Vehicle
+        Named ``"random vehicle {index + 1} (seed {seed})"``.
+
+    Examples
+    --------
+    >>> from ridecomfort.derive.family import family_vehicle, random_vehicles
+    >>> family_vehicle(3, seed=7) == list(random_vehicles(5, seed=7))[3]
+    True
+    """
+    if isinstance(index, bool) or not isinstance(index, int | np.integer) or index < 0:
+        raise InputError(f"index: must be a whole number >= 0, got {index!r}")
+    d = random_vehicle_dict(vehicle_rng(seed, index), axles=axles, max_added=max_added)
+    d["name"] = f"random vehicle {index + 1} (seed {seed})"
+    return Vehicle.from_dict(d)
+
+
+def random_vehicles(count: int, *, seed: int = 0, axles: tuple[int, int] = (2, 4),
+                    max_added: int = 3, start: int = 0) -> Iterator[Vehicle]:
+    """Vehicles ``start ... start + count - 1`` of the random family `seed`.
+
+    Each is :func:`family_vehicle` of its index, so a family drawn in chunks
+    (``start`` = 0, 100, 200, ...) is the family drawn at once.
+    """
+    seed = check_seed(seed)
+    for k in range(start, start + count):
+        yield family_vehicle(k, seed=seed, axles=axles, max_added=max_added)
