@@ -30,6 +30,7 @@ COMMANDS = (
     "frf",
     "simulate",
     "comfort",
+    "sweep",
     "explain",
     "induction",
     "paper",
@@ -46,6 +47,7 @@ examples:
   ridecomfort modes --example car
   ridecomfort simulate --example car --road bump:height=0.05,length=0.5 --speed 10 --duration 2
   ridecomfort comfort --example car --road iso8608:class=C --speed 20
+  ridecomfort sweep --example car --set 'axle[1].damper=1000:4000:7' --metric damping
   ridecomfort explain --example paper-4-wheel --block c12
   ridecomfort induction --brief               # 4 -> 6 -> 8 wheels, the paper's claims checked
   ridecomfort paper                           # every matrix the paper prints, checked

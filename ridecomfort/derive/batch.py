@@ -4,8 +4,11 @@ A design study varies the numbers of one vehicle (springs, masses,
 positions) while its topology (axles, model, added masses and their mounts)
 stays fixed.  :class:`Topology` compiles that topology once; its
 :meth:`~Topology.assemble` fills M, B, C, Kh, Bh and F for ``n_sets``
-parameter sets at once, and :meth:`~Topology.frequencies` gives the undamped
-natural frequencies from ``C v = w^2 M v`` for every set.
+parameter sets at once, :meth:`~Topology.frequencies` gives the undamped
+natural frequencies from ``C v = w^2 M v`` for every set, and
+:meth:`~Topology.modes` the undamped and damped modes (frequencies, damping
+ratios, shapes) by :func:`batch_modes`, which works on any stack of M, B, C
+with diagonal M (a sweep's vehicles assembled one by one, too).
 
 It is the formal assembly itself with a batch axis, not a second encoding of
 the paper's rules: the members are placed by the same per-topology layout
@@ -42,7 +45,8 @@ from ..model.vehicle import Vehicle
 from .assembly import _Layout, _layout, _levers, _loads, _masses, _rates
 from .parameters import Parameters, parameters
 
-__all__ = ["BatchSystem", "Topology", "topology", "batch_assemble", "batch_frequencies"]
+__all__ = ["BatchSystem", "BatchModes", "Topology", "topology", "batch_assemble",
+           "batch_frequencies", "batch_modes"]
 
 #: Rules per kind of parameter: (test, message) for the values of a batch.
 _ROLES = {
@@ -56,6 +60,8 @@ _ROLES = {
 
 #: Parameter sets per work item (and per block of the member arrays).
 _CHUNK = 1024
+#: Relative size below which a pole's imaginary part counts as zero (as dynamics.modes).
+_REAL_TOL = 1e-9
 
 
 def _role(name: str) -> str:
@@ -324,6 +330,26 @@ class Topology:
                 pass
         return out
 
+    def modes(self, values: Mapping[str, Any] | None = None, *,
+              damped: bool = True) -> BatchModes:
+        """Undamped and damped modes of every parameter set (:func:`batch_modes`).
+
+        Parameters
+        ----------
+        values : mapping of str to float or 1-D array_like, optional
+            As :meth:`parameter_matrix`.
+        damped : bool, optional
+            Also the damped modes (the eigenvalues of the state matrix; about
+            ten times the work of the undamped ones).
+
+        Returns
+        -------
+        BatchModes
+        """
+        P = self.parameter_matrix(values)
+        mats = self._matrices(P, ("M", "B", "C") if damped else ("M", "C"))
+        return batch_modes(mats["M"], mats.get("B"), mats["C"], damped=damped)
+
 
 def topology(vehicle: Vehicle) -> Topology:
     """Compile a vehicle's topology for batches (see :class:`Topology`).
@@ -386,3 +412,158 @@ def batch_frequencies(vehicle: Vehicle, values: Mapping[str, Any] | None = None,
     ndarray, shape (n_sets, n_dof), Hz
     """
     return topology(vehicle).frequencies(values, workers=workers)
+
+
+@dataclass(frozen=True, eq=False)
+class BatchModes:
+    """Modes of a stack of systems ``M q'' + B q' + C q = 0`` (CONTRACT.md section 7).
+
+    The rules of :func:`ridecomfort.dynamics.modes.modes`, with a batch axis:
+    undamped modes from ``C v = w^2 M v``, ascending; damped modes from the
+    eigenvalues of ``-L`` of the paper's eq. (3), one per conjugate pair (an
+    overdamped mode's two real poles ``l1, l2`` as one, damped frequency 0,
+    natural ``sqrt(l1 l2)/2 pi``, ratio ``-(l1 + l2)/(2 sqrt(l1 l2))``), in
+    the order of (damped, natural) frequency.
+
+    Shapes are given mass-weighted, ``u = M^(1/2) v / |M^(1/2) v|``: then
+    ``|u_i|^2`` is coordinate i's share of the mode's kinetic energy, and the
+    modal assurance criterion of two modes is ``|u_a^H u_b|^2``.
+
+    Attributes
+    ----------
+    undamped_hz : ndarray, shape (n_sets, n_dof), Hz
+    shapes : ndarray, shape (n_sets, n_dof, n_dof)
+        Column k: mode k, mass-weighted, unit length.
+    damped_hz, natural_hz : ndarray, shape (n_sets, n_dof), Hz, or None
+    damping_ratio : ndarray, shape (n_sets, n_dof), or None
+    damped_shapes : ndarray, shape (n_sets, n_dof, n_dof), complex, or None
+        The displacement part of the eigenvector of the pole with Im > 0
+        (overdamped: of the slower pole), mass-weighted, unit length.
+    """
+
+    undamped_hz: np.ndarray
+    shapes: np.ndarray
+    damped_hz: np.ndarray | None = None
+    natural_hz: np.ndarray | None = None
+    damping_ratio: np.ndarray | None = None
+    damped_shapes: np.ndarray | None = None
+
+    @property
+    def n_sets(self) -> int:
+        return self.undamped_hz.shape[0]
+
+
+def batch_modes(M: np.ndarray, B: np.ndarray | None, C: np.ndarray, *,
+                damped: bool = True) -> BatchModes:
+    """Undamped and damped modes of stacked systems with diagonal M (:class:`BatchModes`).
+
+    Undamped: :func:`numpy.linalg.eigh` of ``D C D``, ``D = M^(-1/2)`` (M is
+    diagonal, paper eq. 10), over the batch.  Damped: :func:`numpy.linalg.eig`
+    of ``-L = [[-M^-1 B, -M^-1 C], [E, 0]]`` over the batch; the sets whose
+    poles are all complex are sorted at once, a set with real poles
+    (overdamped modes) pairs them one by one, most similar shapes first, as
+    :func:`ridecomfort.dynamics.modes.modes` does.
+
+    Parameters
+    ----------
+    M, B, C : ndarray, shape (n_sets, n_dof, n_dof)
+        kg, N s/m, N/m (and their rotational units).  B may be None with
+        ``damped=False``.
+    damped : bool, optional
+
+    Returns
+    -------
+    BatchModes
+
+    Raises
+    ------
+    InputError
+        M not diagonal with positive entries, or mismatched shapes.
+    """
+    M, C = np.asarray(M, dtype=float), np.asarray(C, dtype=float)
+    if M.ndim != 3 or M.shape != C.shape or M.shape[1] != M.shape[2]:
+        raise InputError(f"M, C: must be stacks of square matrices of one shape, got "
+                         f"{M.shape} and {C.shape}")
+    S, n, _ = M.shape
+    m = np.diagonal(M, axis1=1, axis2=2)
+    if not np.all(m > 0) or np.count_nonzero(M) != np.count_nonzero(m):
+        raise InputError("M: must be diagonal with entries > 0 (the vehicle's, paper eq. 10)")
+    d = 1.0 / np.sqrt(m)
+    w2, U = np.linalg.eigh(C * d[:, :, None] * d[:, None, :])
+    undamped = np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
+    if not damped:
+        return BatchModes(undamped, U)
+    B = np.asarray(B, dtype=float)
+    if B.shape != M.shape:
+        raise InputError(f"B: must have the shape of M, {M.shape}, got {B.shape}")
+    A = np.zeros((S, 2 * n, 2 * n))
+    A[:, :n, :n] = -B / m[:, :, None]
+    A[:, :n, n:] = -C / m[:, :, None]
+    A[:, n:, :n] = np.eye(n)
+    lam, vec = np.linalg.eig(A)
+    disp = vec[:, n:, :] * np.sqrt(m)[:, :, None]               # mass-weighted
+    disp /= np.linalg.norm(disp, axis=1, keepdims=True)
+    w = np.sqrt(m)
+    scale = np.maximum(np.abs(lam), np.finfo(float).tiny)
+    real = np.abs(lam.imag) <= _REAL_TOL * scale
+    fd = np.empty((S, n))
+    fn = np.empty((S, n))
+    zeta = np.empty((S, n))
+    shapes = np.empty((S, n, n), dtype=complex)
+    simple = ~real.any(axis=1) & (np.count_nonzero(lam.imag > 0, axis=1) == n)
+    if simple.any():
+        idx = np.flatnonzero(simple)
+        upper = np.argsort(~(lam[idx].imag > 0), axis=1, kind="stable")[:, :n]
+        lk = np.take_along_axis(lam[idx], upper, axis=1)
+        f_d, f_n = lk.imag / (2 * np.pi), np.abs(lk) / (2 * np.pi)
+        order = np.lexsort((f_n, f_d), axis=1)
+        take = np.take_along_axis(upper, order, axis=1)
+        lk = np.take_along_axis(lam[idx], take, axis=1)
+        fd[idx], fn[idx] = lk.imag / (2 * np.pi), np.abs(lk) / (2 * np.pi)
+        zeta[idx] = -lk.real / np.abs(lk)
+        shapes[idx] = np.take_along_axis(disp[idx], take[:, None, :], axis=2)
+    for k in np.flatnonzero(~simple):
+        fd[k], fn[k], zeta[k], shapes[k] = _damped_one(lam[k], disp[k], real[k], n, w[k])
+    return BatchModes(undamped, U, fd, fn, zeta, shapes)
+
+
+def _damped_one(lam: np.ndarray, disp: np.ndarray, real: np.ndarray, n: int, w: np.ndarray):
+    """One set with real poles: conjugate pairs as they are, real poles paired by shape.
+
+    The pairing compares the unweighted displacement shapes (``disp / w``), as
+    :func:`ridecomfort.dynamics.modes.modes` does.
+    """
+    import math
+
+    raw = disp / w[:, None]
+    raw = raw / np.linalg.norm(raw, axis=0)
+    entries = []
+    for k in np.flatnonzero(~real & (lam.imag > 0)):
+        mag = abs(lam[k])
+        entries.append((lam[k].imag / (2 * np.pi), mag / (2 * np.pi), -lam[k].real / mag,
+                        disp[:, k]))
+    ridx = np.flatnonzero(real)
+    left = list(range(ridx.size))
+    poles = lam[ridx].real
+    while len(left) >= 2:                     # most similar shapes first (greedy MAC)
+        best = None
+        for i, a in enumerate(left):
+            for b in left[i + 1:]:
+                score = float(abs(np.vdot(raw[:, ridx[a]], raw[:, ridx[b]])) ** 2)
+                if best is None or score > best[0] + 1e-12:
+                    best = (score, a, b)
+        _, a, b = best
+        left.remove(a)
+        left.remove(b)
+        la, lb = sorted((poles[a], poles[b]), reverse=True)
+        prod = la * lb
+        wn = math.sqrt(prod) if prod > 0 else 0.0
+        slow = ridx[a] if poles[a] == la else ridx[b]
+        entries.append((0.0, wn / (2 * np.pi), -(la + lb) / (2 * wn) if wn > 0 else math.nan,
+                        disp[:, slow]))
+    entries.sort(key=lambda e: (e[0], e[1]))
+    if len(entries) != n:
+        raise InputError(f"modes: {len(entries)} damped modes found for {n} DOF (a pole "
+                         f"without its pair)")
+    return (np.array([e[0] for e in entries]), np.array([e[1] for e in entries]),
+            np.array([e[2] for e in entries]), np.column_stack([e[3] for e in entries]))
