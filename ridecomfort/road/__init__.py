@@ -6,7 +6,7 @@ vehicle at a speed (CONTRACT.md section 8: the wheelbase delay).
 
 ==========================  ===============================================
 :mod:`.profiles`            one track's shapes: flat, bump, pothole, sine, ramp, sums
-:mod:`.iso8608`             ISO 8608:2016 spectra and random roads (harmonic lines)
+:mod:`.iso8608`             ISO 8608:2016 spectra and random roads (harmonic lines, or by FFT)
 :mod:`.measured`            a measured profile from a CSV file
 :mod:`.tracks`              the road, and the input under each wheel
 ==========================  ===============================================
@@ -18,9 +18,12 @@ from .iso8608 import (
     ISO8608_LINES,
     ISO8608_N0,
     TRACK_MODES,
+    GriddedHarmonic,
     Harmonic,
     Iso8608Spectrum,
+    gridded,
     iso8608,
+    iso8608_fft,
     iso8608_psd,
     isotropic_coherence,
 )
@@ -40,6 +43,7 @@ __all__ = [
     "DEFAULT_TRACK_WIDTH",
     "Bump",
     "Flat",
+    "GriddedHarmonic",
     "Harmonic",
     "ISO8608_BAND",
     "ISO8608_CLASSES",
@@ -55,7 +59,9 @@ __all__ = [
     "SumProfile",
     "TRACKS",
     "TRACK_MODES",
+    "gridded",
     "iso8608",
+    "iso8608_fft",
     "iso8608_psd",
     "isotropic_coherence",
     "read_profile_csv",

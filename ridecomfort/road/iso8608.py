@@ -43,11 +43,12 @@ import numpy as np
 from ..exceptions import InputError
 from ..model.validate import finite
 from .profiles import Flat, Profile, _asarray
-from .tracks import DEFAULT_TRACK_WIDTH, TRACKS, Road
+from .tracks import DEFAULT_TRACK_WIDTH, TRACKS, Road, hermite_sample
 
 __all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_BAND", "ISO8608_CLASSES", "ISO8608_LINES",
            "ISO8608_N0", "TRACK_MODES", "iso8608_psd",
-           "isotropic_coherence", "iso8608"]
+           "isotropic_coherence", "iso8608", "GriddedHarmonic", "gridded", "iso8608_fft",
+           "FFT_STEP_FRACTION"]
 
 #: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m),
 #: at n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
@@ -380,3 +381,220 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
     if track == "right":
         return Road(Flat(), left, description=desc + ", right track only", spectrum=spec)
     return Road(left, right, description=desc, spectrum=spec)
+
+
+# -- the same lines by the inverse FFT on a grid ---------------------------------------
+
+#: Default grid step of :func:`iso8608_fft`, as a fraction of the shortest wavelength
+#: ``1/n_max`` (1/32: 11 mm for the default band).
+FFT_STEP_FRACTION = 1.0 / 32.0
+
+
+@dataclass(frozen=True, eq=False)
+class GriddedHarmonic(Profile):
+    """The lines of a :class:`Harmonic`, summed by the inverse FFT on a grid, cubic between.
+
+    For each run of equally spaced lines ``n_i = n_0 + i dn`` (i < L), on the
+    grid ``s_j = j ds`` with ``ds = 1/(N dn)``:
+
+        h(s_j) = Re[ e^(2 pi i n_0 s_j) G[j mod N] ],   G = N ifft(a_i e^(i phi_i))
+
+    (zero-padded to N), and the slope likewise with ``2 pi i n_i`` times each
+    line: the harmonic sum itself at the grid points, to round-off, for one
+    inverse FFT of N points per run and quantity, O(N log N) instead of
+    lines x samples.  The modulation by ``e^(2 pi i n_0 s)`` puts the lines at
+    their own frequencies, so the road is the same road as the harmonic form
+    of the same seed, not another draw.  Between grid points the height is
+    the cubic Hermite polynomial of the heights and slopes at both ends
+    (:func:`ridecomfort.road.tracks.hermite_sample`), the hold the exact
+    time response assumes between its samples, with relative error about
+    ``(2 pi n ds)^4 / 384`` for a line at n (4e-5 of the highest line's
+    amplitude at ds = 1/(16 n_max), far less of the r.m.s. height, which the
+    long waves carry).  Runs of fewer than 16 lines are summed directly.
+
+    Attributes
+    ----------
+    harmonic : Harmonic
+        The lines.
+    step : float, m
+        The largest grid step wanted; each run's own ``ds = 1/(N dn) <= step``.
+    """
+
+    harmonic: Harmonic
+    step: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "step", finite("GriddedHarmonic.step:", self.step, unit="m"))
+        if not self.step > 0:
+            raise InputError(f"GriddedHarmonic.step: must be > 0 (m), got {self.step!r}")
+
+    @cached_property
+    def _parts(self) -> tuple[list, Harmonic | None]:
+        from scipy.fft import ifft, next_fast_len
+
+        hm = self.harmonic
+        grids, small = [], []
+        for lo, hi in hm._runs:
+            if hi - lo < 16:
+                small.append((lo, hi))
+                continue
+            n = hm.frequencies[lo:hi]
+            dn = (n[-1] - n[0]) / (n.size - 1)
+            N = next_fast_len(max(math.ceil(1.0 / (dn * self.step)), n.size))
+            x = np.zeros(N, dtype=complex)
+            x[:n.size] = hm.amplitudes[lo:hi] * np.exp(1j * hm.phases[lo:hi])
+            xs = np.zeros(N, dtype=complex)
+            xs[:n.size] = x[:n.size] * (2j * math.pi * n)
+            run = (float(n[0]), 1.0 / (N * dn), N, N * ifft(x), N * ifft(xs))
+            same = [g for g in grids if g[0][1] == run[1]]     # one grid: summed before
+            if same:                                           # the interpolation
+                same[0].append(run)
+            else:
+                grids.append([run])
+        rest = None
+        if small:
+            idx = np.concatenate([np.arange(lo, hi) for lo, hi in small])
+            rest = Harmonic(hm.frequencies[idx], hm.amplitudes[idx], hm.phases[idx])
+        return grids, rest
+
+    @staticmethod
+    def _window(runs: list, lo: int, hi: int) -> tuple[int, np.ndarray, np.ndarray]:
+        """Heights and slopes at the grid points lo ... hi of runs on one grid (real arrays)."""
+        j = np.arange(lo, hi + 1, dtype=np.int64)
+        H = np.zeros(j.size)
+        D = np.zeros(j.size)
+        for n0, ds, N, G, Gs in runs:
+            mod = np.exp(2j * math.pi * np.mod((n0 * ds) * j, 1.0))
+            k = np.mod(j, N)
+            H += np.real(mod * G[k])
+            D += np.real(mod * Gs[k])
+        return lo, H, D
+
+    def _values(self, index: int, runs: list, s: np.ndarray):
+        """``values(j)`` over a window of grid points covering `s` (kept for the next call)."""
+        ds = runs[0][1]
+        lo = int(math.floor(float(s.min()) / ds)) - 1 if s.size else 0
+        hi = int(math.floor(float(s.max()) / ds)) + 2 if s.size else 1
+        cache = self.__dict__.setdefault("_windows", {})
+        w = cache.get(index)
+        if w is None or lo < w[0] or hi > w[0] + w[1].size - 1:
+            if w is not None and hi - lo < 4 * w[1].size:     # grow: wheels of one track
+                lo, hi = min(lo, w[0]), max(hi, w[0] + w[1].size - 1)
+            w = cache[index] = self._window(runs, lo, hi)
+        start, H, D = w
+
+        def values(j: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            return H[j - start], D[j - start]
+
+        return values
+
+    def grid_points(self) -> int:
+        """Grid points held (all runs): the memory is 32 bytes per point."""
+        return sum(run[2] for runs in self._parts[0] for run in runs)
+
+    def _both(self, s) -> tuple[np.ndarray, np.ndarray]:
+        s = _asarray(s)
+        grids, rest = self._parts
+        h = np.zeros(s.shape)
+        dh = np.zeros(s.shape)
+        for index, runs in enumerate(grids):
+            a, b = hermite_sample(self._values(index, runs, s), s, runs[0][1])
+            h += a
+            dh += b
+        if rest is not None:
+            h += rest.height(s)
+            dh += rest.slope(s)
+        return h, dh
+
+    def height(self, s) -> np.ndarray:
+        return self._both(s)[0]
+
+    def slope(self, s) -> np.ndarray:
+        return self._both(s)[1]
+
+    def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+        return self._both(start + step * np.arange(count))
+
+    def height_grid(self, start: float, step: float, count: int) -> np.ndarray:
+        return self.grid(start, step, count)[0]
+
+    def slope_grid(self, start: float, step: float, count: int) -> np.ndarray:
+        return self.grid(start, step, count)[1]
+
+
+def gridded(road: Road, *, step: float) -> Road:
+    """`road` with every :class:`Harmonic` track replaced by its :class:`GriddedHarmonic`.
+
+    Other tracks (flat, shapes) are kept; a track shared by both sides stays
+    shared.  The description says so.
+    """
+    done: dict[int, Profile] = {}
+
+    def conv(p: Profile) -> Profile:
+        if id(p) not in done:
+            done[id(p)] = GriddedHarmonic(p, step) if isinstance(p, Harmonic) else p
+        return done[id(p)]
+
+    return Road(conv(road.left), conv(road.right),
+                description=f"{road.description}, inverse FFT on a {step * 1e3:.3g} mm grid",
+                spectrum=road.spectrum)
+
+
+def iso8608_fft(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
+                track_width: float = DEFAULT_TRACK_WIDTH, n_min: float = ISO8608_BAND[0],
+                n_max: float = ISO8608_BAND[1], lines: int = ISO8608_LINES,
+                length: float | None = None, step: float | None = None,
+                track: str = "both") -> Road:
+    """The :func:`iso8608` road of the same arguments, generated by the inverse FFT on a grid.
+
+    The same lines (frequencies, amplitudes and seeded phases), so the same
+    PSD, the same left/right coherence and, at the grid points, the same
+    heights to round-off (:class:`GriddedHarmonic`); between them the cubic
+    Hermite of h and h'.  Use it for long or many records sampled in time
+    (:func:`~ridecomfort.dynamics.simulate.simulate`, time-domain comfort):
+    the road costs one FFT per track and O(1) per sample.  Keep
+    :func:`iso8608` (harmonic lines summed exactly at any distance) where
+    exactness at arbitrary points matters: the Runge-Kutta methods'
+    step-size control, checks against the spectrum, short records.
+
+    Parameters
+    ----------
+    road_class, seed, tracks, track_width, n_min, n_max, track
+        As :func:`iso8608`.
+    lines : int, optional
+        Harmonic lines per track (default 2000: the road repeats after about
+        ``lines / (n_max - n_min)`` = 709 m).
+    length : float, m, optional
+        A road that does not repeat within `length`: at least
+        ``ceil(length (n_max - n_min))`` lines (10 km: 28190 lines; the grid
+        then holds about 2 length/step points per track, 32 bytes each).
+    step : float, m, optional
+        The grid step (default :data:`FFT_STEP_FRACTION` / n_max, 11 mm for
+        the default band).
+
+    Returns
+    -------
+    Road
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from ridecomfort.road import iso8608, iso8608_fft
+    >>> exact, fast = iso8608("C", seed=3), iso8608_fft("C", seed=3)
+    >>> s = np.linspace(0.0, 200.0, 1001)
+    >>> err = np.abs(fast.left.height(s) - exact.left.height(s)).max()
+    >>> bool(err < 1e-6 * exact.spectrum.rms())
+    True
+    """
+    if length is not None:
+        length = finite("iso8608 length:", length, unit="m")
+        if not length > 0:
+            raise InputError(f"iso8608 length: must be > 0, got {length!r}")
+        if isinstance(lines, int | np.integer) and not isinstance(lines, bool):
+            band = float(n_max) - float(n_min) if n_max > n_min else 0.0
+            lines = max(int(lines), math.ceil(length * band))
+    road = iso8608(road_class, seed=seed, tracks=tracks, track_width=track_width, n_min=n_min,
+                   n_max=n_max, lines=lines, track=track)
+    if step is None:
+        step = FFT_STEP_FRACTION / road.spectrum.n_max
+    return gridded(road, step=step)

@@ -22,7 +22,7 @@ if TYPE_CHECKING:
     from .iso8608 import Iso8608Spectrum
 
 __all__ = ["Road", "TRACKS", "DEFAULT_TRACK_WIDTH", "track_width", "wheel_offsets",
-           "wheel_tracks", "wheel_inputs"]
+           "wheel_tracks", "wheel_inputs", "hermite_sample", "SAMPLE_BLOCK"]
 
 # -- the road ------------------------------------------------------------------
 
@@ -176,3 +176,51 @@ def wheel_inputs(road: Road, vehicle, speed: float, t) -> tuple[np.ndarray, np.n
             h[i] = prof.height(s)
             hd[i] = v * prof.slope(s)
     return h, hd
+
+
+# -- sampling from a grid ---------------------------------------------------------
+
+#: Samples per block of :func:`hermite_sample` (bounded temporaries on long roads).
+SAMPLE_BLOCK = 65536
+
+
+def hermite_sample(values, s, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Height and slope at distances `s` from a track known on a uniform grid.
+
+    Between grid points ``s_j = j step`` the track is the cubic Hermite
+    polynomial through the heights and slopes at both ends, the same hold as
+    the exact method of :func:`ridecomfort.dynamics.simulate.simulate`
+    assumes between time samples; its slope is that cubic's derivative, so h
+    and h' are consistent (and both exact at the grid points).
+
+    Parameters
+    ----------
+    values : callable
+        ``values(j)`` for an int64 array of grid indices: ``(h_j, h'_j)`` in
+        m and m/m (any index: a generator evaluates them on demand).
+    s : array_like, m
+    step : float, m
+        The grid step (> 0).
+
+    Returns
+    -------
+    h, slope : ndarray, shape of `s`
+        m and m/m.  Evaluated in blocks of :data:`SAMPLE_BLOCK`.
+    """
+    s = _asarray(s)
+    flat = s.reshape(-1)
+    h = np.empty_like(flat)
+    dh = np.empty_like(flat)
+    for lo in range(0, flat.size, SAMPLE_BLOCK):
+        x = flat[lo:lo + SAMPLE_BLOCK] / step
+        j = np.floor(x)
+        u = x - j
+        j = j.astype(np.int64)
+        h0, d0 = values(j)
+        h1, d1 = values(j + 1)
+        d0 = d0 * step
+        c2 = 3.0 * (h1 - h0) - 2.0 * d0 - d1 * step          # h(u) = h0 + d0 u + c2 u² + c3 u³
+        c3 = 2.0 * (h0 - h1) + d0 + d1 * step
+        h[lo:lo + SAMPLE_BLOCK] = h0 + u * (d0 + u * (c2 + u * c3))
+        dh[lo:lo + SAMPLE_BLOCK] = (d0 + u * (2.0 * c2 + 3.0 * u * c3)) / step
+    return h.reshape(s.shape), dh.reshape(s.shape)
