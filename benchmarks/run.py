@@ -5,9 +5,12 @@ Usage::
     python -m benchmarks [--quick] [--only NAME ...] [--format text|json] [--output FILE]
                          [--save-json FILE]
 
-``--quick`` runs every benchmark small (under a minute in all, to check that
-they still run); the full mode takes about a quarter of an hour on two
-cores.  ``--format json`` writes the results with the environment
+``--quick`` runs every benchmark small (a few minutes in all, to check that
+they still run); the full mode takes about half an hour on two cores.
+Sections: symbolic, assembly, engine (the energy engine's numeric path),
+response, expm (simulate's own matrix exponential), road (FFT roads,
+simulate beside scipy.signal.lsim, a long road), comfort, campaign
+(check --family and sweeps here and on Dask, batch damped modes).  ``--format json`` writes the results with the environment
 (versions, CPU count, load).  Exit status 0, or 1 when a correctness check
 fails (matrices not identical, frequencies not equal, the two comfort
 routes disagreeing): a missed speed target is reported, not an error.
@@ -24,10 +27,20 @@ from pathlib import Path
 if __package__ in (None, ""):                      # python benchmarks/run.py
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmarks import assembly, comfort, response, symbolic  # noqa: E402
+from benchmarks import (  # noqa: E402
+    assembly,
+    campaign,
+    comfort,
+    engine,
+    expm,
+    response,
+    road,
+    symbolic,
+)
 from benchmarks.common import Table, environment, format_table  # noqa: E402
 
-BENCHMARKS = {m.NAME: m for m in (symbolic, assembly, response, comfort)}
+BENCHMARKS = {m.NAME: m for m in (symbolic, assembly, engine, response, expm, road, comfort,
+                                  campaign)}
 
 
 def _parser() -> argparse.ArgumentParser:

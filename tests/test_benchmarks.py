@@ -23,7 +23,8 @@ def test_quick_mode_runs_and_its_checks_pass(tmp_path):
     for key in ("python", "numpy", "scipy", "sympy", "cpu_count", "usable_cpus", "started"):
         assert env[key], key
     sections = {s["name"]: s for s in data["sections"]}
-    assert set(sections) == {"symbolic", "assembly", "response", "comfort"}
+    assert set(sections) == {"symbolic", "assembly", "engine", "response", "expm", "road",
+                             "comfort", "campaign"}
     for sec in sections.values():
         assert sec["tables"] and all(t["rows"] for t in sec["tables"]), sec["name"]
         assert sec["targets"], sec["name"]
@@ -32,6 +33,9 @@ def test_quick_mode_runs_and_its_checks_pass(tmp_path):
     checks = sections["symbolic"]["checks"]
     assert checks["11 DOF: lagrange == formal"] and checks["11 DOF: kane == formal"]
     assert any("batch frequencies == loop" in k for k in sections["assembly"]["checks"])
+    assert any("modal stepping == simulate" in k for k in sections["road"]["checks"])
+    assert "batch damped modes == modes() one by one" in sections["campaign"]["checks"]
+    assert any("on 2 worker(s) == serial" in k for k in sections["campaign"]["checks"])
 
 
 def test_script_entry_point_and_only(tmp_path):
