@@ -10,8 +10,9 @@ they still run); the full mode takes about half an hour on two cores.
 Sections: symbolic, assembly, engine (the energy engine's numeric path),
 response, expm (simulate's own matrix exponential), road (FFT roads,
 simulate beside scipy.signal.lsim, a long road), comfort, campaign
-(check --family and sweeps here and on Dask, batch damped modes).  ``--format json`` writes the results with the environment
-(versions, CPU count, load).  Exit status 0, or 1 when a correctness check
+(check --family and sweeps here and on Dask, batch damped modes).
+``--format json`` writes the results with the environment (versions, CPU
+count, load).  Exit status 0, or 1 when a correctness check
 fails (matrices not identical, frequencies not equal, the two comfort
 routes disagreeing): a missed speed target is reported, not an error.
 """
