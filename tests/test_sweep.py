@@ -258,3 +258,14 @@ def test_cli_heat_map(capsys, tmp_path):
 def test_cli_bad_input_exit_2(capsys, argv, mentions):
     code, _, err = run(capsys, "sweep", "--example", "car", *argv)
     assert code == 2 and mentions in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("name", ["ridecomfort.derive.family", "ridecomfort.derive.campaign",
+                                  "ridecomfort.design.sweep", "ridecomfort.road.iso8608"])
+def test_docstring_examples(name):
+    import doctest
+    import importlib
+
+    result = doctest.testmod(importlib.import_module(name),
+                             optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0 and result.failed == 0
