@@ -43,7 +43,7 @@ import numpy as np
 from ..exceptions import InputError
 from ..model.validate import finite
 from .profiles import Flat, Profile, _asarray
-from .tracks import DEFAULT_TRACK_WIDTH, TRACKS, Road, hermite_sample
+from .tracks import DEFAULT_TRACK_WIDTH, SAMPLE_BLOCK, TRACKS, Road, hermite_sample
 
 __all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_BAND", "ISO8608_CLASSES", "ISO8608_LINES",
            "ISO8608_N0", "TRACK_MODES", "iso8608_psd",
@@ -385,6 +385,10 @@ def iso8608(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
 
 # -- the same lines by the inverse FFT on a grid ---------------------------------------
 
+#: Distance a track's first window of grid values reaches beyond the request, m (the
+#: wheels behind the first one on the track then find their heights in it).
+WINDOW_MARGIN = 25.0
+
 #: Default grid step of :func:`iso8608_fft`, as a fraction of the shortest wavelength
 #: ``1/n_max`` (1/32: 11 mm for the default band).
 FFT_STEP_FRACTION = 1.0 / 32.0
@@ -459,28 +463,53 @@ class GriddedHarmonic(Profile):
 
     @staticmethod
     def _window(runs: list, lo: int, hi: int) -> tuple[int, np.ndarray, np.ndarray]:
-        """Heights and slopes at the grid points lo ... hi of runs on one grid (real arrays)."""
-        j = np.arange(lo, hi + 1, dtype=np.int64)
-        H = np.zeros(j.size)
-        D = np.zeros(j.size)
-        for n0, ds, N, G, Gs in runs:
-            mod = np.exp(2j * math.pi * np.mod((n0 * ds) * j, 1.0))
-            k = np.mod(j, N)
-            H += np.real(mod * G[k])
-            D += np.real(mod * Gs[k])
+        """Heights and slopes at the grid points lo ... hi of runs on one grid (real arrays).
+
+        In blocks of :data:`~ridecomfort.road.tracks.SAMPLE_BLOCK` points; the
+        modulation ``e^(2 pi i n0 ds j)`` of a block is the product of one
+        exponential for the block and one per offset in it (exact to an ulp).
+        """
+        count = hi - lo + 1
+        H = np.zeros(count)
+        D = np.zeros(count)
+        for n0, ds, _, G, Gs in runs:
+            c = n0 * ds
+            offsets = np.exp(2j * math.pi * np.mod(c * np.arange(SAMPLE_BLOCK), 1.0))
+            for b in range(0, count, SAMPLE_BLOCK):
+                m = min(SAMPLE_BLOCK, count - b)
+                j0 = lo + b
+                mod = offsets[:m] * np.exp(2j * math.pi * math.fmod(c * j0, 1.0))
+                k = np.arange(j0, j0 + m)
+                H[b:b + m] += np.real(mod * G.take(k, mode="wrap"))
+                D[b:b + m] += np.real(mod * Gs.take(k, mode="wrap"))
         return lo, H, D
 
     def _values(self, index: int, runs: list, s: np.ndarray):
-        """``values(j)`` over a window of grid points covering `s` (kept for the next call)."""
+        """``values(j)`` over a window of grid points covering `s`, kept and grown as needed.
+
+        The first window reaches :data:`WINDOW_MARGIN` beyond the request on
+        both sides, so the other wheels on the track (behind by their axle
+        distances) fall in it; a request outside it adds only what is missing.
+        """
         ds = runs[0][1]
         lo = int(math.floor(float(s.min()) / ds)) - 1 if s.size else 0
         hi = int(math.floor(float(s.max()) / ds)) + 2 if s.size else 1
         cache = self.__dict__.setdefault("_windows", {})
         w = cache.get(index)
-        if w is None or lo < w[0] or hi > w[0] + w[1].size - 1:
-            if w is not None and hi - lo < 4 * w[1].size:     # grow: wheels of one track
-                lo, hi = min(lo, w[0]), max(hi, w[0] + w[1].size - 1)
-            w = cache[index] = self._window(runs, lo, hi)
+        if w is None:
+            pad = int(WINDOW_MARGIN / ds)
+            w = self._window(runs, lo - pad, hi + pad)
+        else:
+            start, H, D = w
+            if lo < start:
+                _, h0, d0 = self._window(runs, lo, start - 1)
+                start, H, D = lo, np.concatenate([h0, H]), np.concatenate([d0, D])
+            end = start + H.size - 1
+            if hi > end:
+                _, h1, d1 = self._window(runs, end + 1, hi)
+                H, D = np.concatenate([H, h1]), np.concatenate([D, d1])
+            w = (start, H, D)
+        cache[index] = w
         start, H, D = w
 
         def values(j: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
