@@ -113,3 +113,16 @@ def test_gridded_keeps_other_tracks_and_bad_steps_are_refused():
     assert not isinstance(g.left, GriddedHarmonic)
     with pytest.raises(InputError, match="step"):
         GriddedHarmonic(iso8608("C").left, 0.0)
+
+
+def test_road_spec_method_fft_gives_the_same_road(capsys):
+    from ridecomfort.cli import main
+    from ridecomfort.cli.roadspec import parse_road
+
+    fast = parse_road("iso8608:class=C,seed=2,method=fft")
+    assert isinstance(fast.left, GriddedHarmonic) and "inverse FFT" in fast.description
+    exact = parse_road("iso8608:class=C,seed=2")
+    assert np.array_equal(fast.left.harmonic.phases, exact.left.phases)
+    assert main(["simulate", "--example", "car", "--road", "iso8608:class=C,method=slow",
+                 "--speed", "20", "--duration", "1"]) == 2
+    assert "expected one of harmonic, fft" in capsys.readouterr().err

@@ -21,6 +21,7 @@ from ..road import (
     Road,
     Sine,
     iso8608,
+    iso8608_fft,
     read_profile_csv,
     track_width,
 )
@@ -45,7 +46,8 @@ ROAD_SHAPES: Mapping[str, Mapping[str, _P]] = {
     "iso8608": {"class": ("class", _REQUIRED), "seed": ("int", 0),
                 "tracks": ("tracks", "isotropic"), "track_width": ("pos", None),
                 "n_min": ("pos", ISO8608_BAND[0]), "n_max": ("pos", ISO8608_BAND[1]),
-                "lines": ("posint", ISO8608_LINES), "track": ("track", "both")},
+                "lines": ("posint", ISO8608_LINES), "track": ("track", "both"),
+                "method": ("method", "harmonic")},
     "csv": {"file": ("path", _REQUIRED), "interp": ("interp", "linear"),
             "track": ("track", "both")},
     "flat": {},
@@ -91,7 +93,7 @@ def _value(shape: str, name: str, kind: str, text: str) -> Any:
             raise InputError(f"{where}: must be >= {low}, got {text!r}")
         return v
     choices = {"class": tuple(ISO8608_CLASSES), "track": TRACKS, "tracks": TRACK_MODES,
-               "interp": ("linear", "cubic")}.get(kind)
+               "interp": ("linear", "cubic"), "method": ("harmonic", "fft")}.get(kind)
     if choices is not None:
         v = text.upper() if kind == "class" else text.lower()
         if v not in choices:
@@ -169,9 +171,10 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
             raise InputError(f"--road iso8608: n_max must be > n_min = {values['n_min']}, "
                              f"got {values['n_max']}")
         tw = values["track_width"] or track_width or DEFAULT_TRACK_WIDTH
-        return iso8608(values["class"], seed=values["seed"], tracks=values["tracks"],
-                       track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
-                       lines=values["lines"], track=tr)
+        make = iso8608_fft if values["method"] == "fft" else iso8608   # same road, by FFT
+        return make(values["class"], seed=values["seed"], tracks=values["tracks"],
+                    track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
+                    lines=values["lines"], track=tr)
     else:  # csv
         road = read_profile_csv(values["file"], interp=values["interp"])
         if tr == "both":

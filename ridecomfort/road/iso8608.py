@@ -565,7 +565,7 @@ def gridded(road: Road, *, step: float) -> Road:
         return done[id(p)]
 
     return Road(conv(road.left), conv(road.right),
-                description=f"{road.description}, inverse FFT on a {step * 1e3:.3g} mm grid",
+                description=f"{road.description}, by inverse FFT on a grid of {step * 1e3:.3g} mm",
                 spectrum=road.spectrum)
 
 
