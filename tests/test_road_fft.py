@@ -126,3 +126,14 @@ def test_road_spec_method_fft_gives_the_same_road(capsys):
     assert main(["simulate", "--example", "car", "--road", "iso8608:class=C,method=slow",
                  "--speed", "20", "--duration", "1"]) == 2
     assert "expected one of harmonic, fft" in capsys.readouterr().err
+
+
+def test_pickled_as_lines_not_as_grid():
+    import pickle
+
+    road = iso8608_fft("C", seed=1)
+    s = np.linspace(0.0, 50.0, 101)
+    want = road.left.height(s)                       # grid and window made
+    blob = pickle.dumps(road)
+    assert len(blob) < 200_000                       # 2 x 2000 lines, not 2 x 2^17 grid points
+    np.testing.assert_array_equal(pickle.loads(blob).left.height(s), want)

@@ -517,6 +517,10 @@ class GriddedHarmonic(Profile):
 
         return values
 
+    def __getstate__(self) -> dict:
+        """Pickled without the grid and the windows (sent to a cluster's workers as lines)."""
+        return {k: v for k, v in self.__dict__.items() if k not in ("_parts", "_windows")}
+
     def grid_points(self) -> int:
         """Grid points held (all runs): the memory is 32 bytes per point."""
         return sum(run[2] for runs in self._parts[0] for run in runs)
