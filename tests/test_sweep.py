@@ -254,6 +254,15 @@ def test_cli_heat_map(capsys, tmp_path):
       "--speed", "10"), "--duration"),
     (("--set", "body.mass=eval(1)"), "must be a number"),
     (("--set", "body.mass=1:2:3", "--format", "json", "-o", "x.csv"), "--format"),
+    (("--set", "body.mass=nan"), "finite"),
+    (("--set", "body.mass=1e3:2e3:100000", "--set", "axle[1].x=1:2:100000"), "more than"),
+    (("--set", "body.mass=uniform(1,2)", "--samples", 10**12), "samples"),
+    (("--set", "axle[99999999999999999999].x=1:2:3"), "axle entries"),
+    (("--set", "body.mass=1e3:2e3:3", "--seed", -1), "--seed"),
+    (("--set", "body.mass=1e3:2e3:3", "--set", "axle[1].x=1:2:2", "--set",
+      "axle[2].x=-2:-1:2", "--plot", "p.png"), "one or two varied keys"),
+    (("--set", "body.mass"), "KEY=VALUES"),
+    (("--set", "body.mass=1e3:2e3:3", "--set", "body.mass=5"), "given twice"),
 ])
 def test_cli_bad_input_exit_2(capsys, argv, mentions):
     code, _, err = run(capsys, "sweep", "--example", "car", *argv)

@@ -152,6 +152,10 @@ def run(args: argparse.Namespace) -> int:
         from .points import parse_points
 
         points = tuple(parse_points(args.at, vehicle))
+    if args.plot:
+        varied = sum(len(set(design.points[:, j])) > 1 for j in range(len(design.keys)))
+        if varied not in (1, 2):
+            raise InputError(f"--plot: draws one or two varied keys, got {varied}")
     metric = metric_from_name(args.metric, road=road, speed=args.speed,
                               duration=args.duration, dt=args.dt, points=points)
     t0 = time.perf_counter()
