@@ -123,7 +123,9 @@ class Design:
         The point each is tracked from (-1: the vehicle's own values); a
         parent always comes before its children in :attr:`order`.
     order : ndarray of int, shape (n_points,)
-        The points, parents before children.
+        The points in depth-first order of the tree (parents before
+        children, a subtree's points together: a chunk of consecutive points
+        needs few parents from outside it).
     seed : int or None
         Of a random design.
     described : tuple of str
@@ -191,8 +193,22 @@ def grid(axes: Mapping[str | KeyPath, Sequence[float] | float], *,
     else:
         start = tuple(int(np.argmin(np.abs(a - v))) for a, v in zip(values, nominal,
                                                                     strict=True))
-    parents, order = _lattice_tree(shape, start)
-    return Design(keys, points, "grid", shape, parents, order)
+    parents, _ = _lattice_tree(shape, start)
+    return Design(keys, points, "grid", shape, parents, _preorder(parents))
+
+
+def _preorder(parents: np.ndarray) -> np.ndarray:
+    """The points in depth-first preorder of the tree of `parents` (roots: parent -1)."""
+    children: list[list[int]] = [[] for _ in range(parents.size + 1)]     # last: the root
+    for p, q in enumerate(parents.tolist()):
+        children[q].append(p)
+    out: list[int] = []
+    stack = children[-1][::-1]
+    while stack:
+        p = stack.pop()
+        out.append(p)
+        stack.extend(children[p][::-1])
+    return np.array(out, dtype=np.int64)
 
 
 def _lattice_tree(shape: tuple[int, ...], start: tuple[int, ...]):
@@ -256,8 +272,9 @@ def random_design(spec: Mapping[str | KeyPath, Distribution | float], *, samples
             logs.append(False)
     points = np.stack(cols, axis=1)
     root = points.mean(axis=0) if nominal is None else np.asarray(nominal, dtype=float)
-    parents, order = _spanning_tree(points, root, np.array(logs))
-    return Design(keys, points, "random", (int(samples),), parents, order, seed=int(seed),
+    parents, _ = _spanning_tree(points, root, np.array(logs))
+    return Design(keys, points, "random", (int(samples),), parents, _preorder(parents),
+                  seed=int(seed),
                   described=tuple(str(d) for d in spec.values()))
 
 
