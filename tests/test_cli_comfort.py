@@ -43,7 +43,8 @@ def test_json_report_schema_and_values_equal_the_api(run):
     assert status == 0, err
     data = _strict(out)
     assert set(data) == {"kind", "vehicle", "road", "method", "speed_m_s", "duration_s", "grid",
-                         "record", "points"}
+                         "record", "points", "lift_off"}
+    assert data["lift_off"] is None     # no time history in the frequency domain
     assert (data["kind"], data["method"], data["speed_m_s"], data["duration_s"]) == \
         ("report", "frequency", 20.0, 120.0)
     assert data["record"] is None
@@ -182,10 +183,18 @@ def test_missing_matplotlib_is_a_clear_exit_2(run, monkeypatch):
     (["--speed", "10:30"], "--speed: a sweep is START:STOP:STEP"),
     (["--speed", "fast"], "--speed: a speed must be a number (m/s), got 'fast'"),
     (["--speed", "-5"], "--speed: must be > 0 (m/s), got -5"),
-    (["--speed", "1:1000:1"], "more than 200"),
-    (["--speed", "20", "--duration", "0"], "--duration: must be a finite number > 0 (s), got 0"),
-    (["--speed", "20", "--duration", "-3"], "--duration: must be a finite number > 0"),
-    (["--speed", "20", "--method", "time", "--dt", "0"], "--dt: must be a finite number > 0"),
+    (["--speed", "1:100:0.1"], "the sweep has 991 speeds, more than 200"),
+    (["--speed", "1:1000:1"], "--speed: must be a finite number from 0.1 to 150 m/s, got 1000"),
+    (["--speed", "1e300"], "--speed: must be a finite number from 0.1 to 150 m/s, got 1e+300"),
+    (["--speed", "20", "--duration", "0"],
+     "--duration: must be a finite number from 0.001 to 1e+06 s, got 0"),
+    (["--speed", "20", "--duration", "-3"], "--duration: must be a finite number from 0.001"),
+    (["--speed", "20", "--duration", "1e300"], "--duration: must be a finite number from 0.001"),
+    (["--speed", "20", "--method", "time", "--dt", "0"],
+     "--dt: must be a finite number from 1e-06 to 1 s, got 0"),
+    (["--speed", "20", "--method", "time", "--dt", "0.02"],
+     "--dt: must be <= 0.005 s to resolve ISO 2631-1's band up to 80 Hz (at least 2.5 samples "
+     "per period), got 0.02"),
     (["--speed", "20", "--method", "time", "--settle", "-1"], "--settle: must be a finite"),
     (["--speed", "20", "--method", "time", "--duration", "0.001"], "--dt: must be <= --duration"),
 ])
@@ -215,3 +224,36 @@ def test_help_lists_points_speeds_roads_and_examples(run):
     for text in ("examples:", "ridecomfort comfort --example car --road iso8608:class=C",
                  "--speed 10:30:5", "body:x=X,y=Y", "START:STOP:STEP", "bump:", "iso8608:"):
         assert text in out
+
+
+def test_comfort_csv_and_a_sweep(tmp_path, run):
+    import csv
+
+    path = tmp_path / "c.csv"
+    status, out, err = run("comfort", "--example", "car", "--road", "iso8608:class=C",
+                           "--speed", "10,20", "--output", str(path), "--format", "json")
+    assert status == 0 and err == f"ridecomfort: wrote 2 rows to {path}\n"
+    data = _strict(out)
+    with open(path, newline="", encoding="utf-8") as fh:
+        rows = list(csv.reader(fh))
+    assert rows[0] == ["speed [m/s]", "point", "axis", "weighting", "unit", "a_w [unit]",
+                       "vdv [unit s^0.25]", "mtvv [unit]", "crest_factor",
+                       "factor [1 or m/rad]", "a_v [m/s²]", "comfort"]
+    a_w = data["points"][0]["axes"][0]["a_w"]
+    assert [float(r[5]) for r in rows[1:]] == pytest.approx(a_w, rel=1e-9)
+    assert [r[:5] for r in rows[1:]] == [["10.0", "a1", "z", "Wk", "m/s²"],
+                                         ["20.0", "a1", "z", "Wk", "m/s²"]]
+    assert rows[1][7] == ""          # no MTVV in the frequency domain: an empty cell
+
+
+def test_time_method_default_dt_follows_the_road(run):
+    """At 100 m/s the default ISO 8608 band needs 5.8e-4 s (6 samples per 0.353 m)."""
+    status, out, err = run("comfort", "--example", "half-car", "--road", "iso8608:class=A",
+                           "--speed", "100", "--method", "time", "--duration", "2",
+                           "--format", "json")
+    assert status == 0, err
+    assert _strict(out)["record"]["dt_s"] == pytest.approx(0.00058, rel=1e-12)
+    status, _, err = run("comfort", "--example", "half-car", "--road", "iso8608:class=A",
+                         "--speed", "100", "--method", "time", "--duration", "2", "--dt",
+                         "0.0025")
+    assert status == 2 and "--dt: 0.0025 s samples the road every 0.25 m" in err

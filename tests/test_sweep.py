@@ -191,10 +191,14 @@ def test_static_and_peak_metrics(car):
                Peak("w1L:travel", road, 10.0, 1.5))
     v = rc.Vehicle.from_dict(dict(car, axle=[dict(car["axle"][0], damper=4000.0),
                                              car["axle"][1]]))
-    y = rc.simulate(rc.assemble(v), road, vehicle=v, speed=10.0, duration=1.5,
-                    channels=["w1L:travel"]).values[0]
+    with pytest.warns(rc.exceptions.LiftOffWarning):
+        y = rc.simulate(rc.assemble(v), road, vehicle=v, speed=10.0, duration=1.5,
+                        channels=["w1L:travel"]).values[0]
     assert pk.column("peak:w1L:travel")[1] == pytest.approx(np.abs(y).max(), rel=1e-12)
-    assert pk.units == ("m", "m")
+    assert pk.units == ("m", "m", "")
+    low = sweep(car, grid({"axle[1].damper": [2600.0]}), Peak("w1L:travel", Road.on(
+        Bump(0.005, 0.5, 1.0)), 10.0, 1.5))
+    assert list(pk.column("lift_off")) == [1.0, 1.0] and low.column("lift_off")[0] == 0.0
 
 
 def test_sweep_on_a_local_cluster_equals_serial(car):

@@ -6,13 +6,21 @@ import argparse
 import sys
 
 from .cluster import CLUSTER_HELP, add_cluster_arguments, client_for, positive_int, progress_bar
-from .common import add_format_argument, add_vehicle_arguments, formatter, load_vehicle, print_json
+from .common import (
+    add_format_argument,
+    add_kinematics_argument,
+    add_vehicle_arguments,
+    formatter,
+    load_vehicle,
+    print_json,
+)
 from .ranges import range_type
 
 EPILOG = """\
 examples:
   ridecomfort check                                  # the built-in 8-wheel truck, numerically
   ridecomfort check --example paper-4-wheel --symbolic
+  ridecomfort check --example car --kinematics exact   # true rotations, linearised
   ridecomfort check car.toml --format json
   ridecomfort check --example paper-4-wheel --against paper-C.json
   ridecomfort check --family 200 --seed 7            # 200 random 4-8 wheel vehicles
@@ -52,17 +60,21 @@ def register(sub) -> None:
     p.add_argument("--rtol", type=float, default=None,
                    help="numeric tolerance, scaled per entry by sqrt(d_i d_j) (default 1e-9)")
     add_cluster_arguments(p)
+    add_kinematics_argument(p)
     add_format_argument(p, ("text", "json"))
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..derive.crosscheck import DEFAULT_RTOL
+    from ..derive.crosscheck import DEFAULT_RTOL, check_rtol
     from ..exceptions import InputError
+    from ..road.limits import SEED
 
-    rtol = DEFAULT_RTOL if args.rtol is None else args.rtol
-    if not rtol > 0:
-        raise InputError(f"--rtol: must be > 0, got {args.rtol}")
+    try:
+        rtol = DEFAULT_RTOL if args.rtol is None else check_rtol(args.rtol)
+    except InputError as exc:   # the option's name, with the rule of the API
+        raise InputError(f"--{exc}") from None
+    args.seed = SEED.check("--seed", args.seed)
     if args.family is not None:
         if args.file or args.example or args.against is not None:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "
@@ -80,7 +92,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         from ..derive.crosscheck import crosscheck
 
-        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol)
+        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol,
+                            kinematics=args.kinematics)
         labels = ("formal", "derived")
     if args.format == "json":
         print_json(report.to_dict())

@@ -30,7 +30,8 @@ metrics (--metric):
   a_w            ISO 2631-1 a_w at the seats (or --at) on --road at --speed [m/s²]
   static         wheel loads load:<wheel> [N], the body's static sag and attitude
   peak:CHANNEL   largest magnitude and r.m.s. of a channel over --duration on --road
-                 at --speed, e.g. peak:body.z:acc, peak:w1L:travel, peak:w2R:tire_force
+                 at --speed, e.g. peak:body.z:acc, peak:w1L:travel, peak:w2R:tire_force;
+                 lift_off: 1 where a wheel's tire force went below zero
 
 values (--set KEY=VALUES, repeatable; without --samples a grid of every combination):
 {sets}

@@ -15,7 +15,9 @@ own function:
                 comfort_report`, exact frequency domain on an ISO 8608 road)
 ``static``      wheel loads and the body's static attitude                    N, m, rad
                 (:func:`~ridecomfort.dynamics.static.static_state`)
-``peak:CH``     largest magnitude and r.m.s. of a channel over the run        its unit
+``peak:CH``     largest magnitude and r.m.s. of a channel over the run, and   its unit
+                ``lift_off`` (1: a wheel's tire force went below zero, the
+                linear model no longer physical there; 0: not)
                 (:func:`~ridecomfort.dynamics.simulate.simulate`)
 ==============  ============================================================  ==========
 
@@ -176,6 +178,9 @@ class Static(Metric):
 class Peak(Metric):
     """Largest magnitude and r.m.s. of one channel over a simulated run, in its unit.
 
+    A lift-off (:class:`~ridecomfort.exceptions.LiftOffWarning` of the run) is
+    a column, ``lift_off`` = 1, not a warning per point.
+
     Attributes
     ----------
     channel : str
@@ -195,20 +200,32 @@ class Peak(Metric):
     name = "peak"
 
     def _response(self, vehicle, system):
-        from ..dynamics.simulate import simulate
+        """The run, and whether a wheel lifted off in it (its warning caught, not shown)."""
+        import warnings
 
-        return simulate(system, self.road, vehicle=vehicle, speed=self.speed,
-                        duration=self.duration, dt=self.dt, channels=[self.channel])
+        from ..dynamics.simulate import simulate
+        from ..exceptions import LiftOffWarning
+
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", LiftOffWarning)
+            resp = simulate(system, self.road, vehicle=vehicle, speed=self.speed,
+                            duration=self.duration, dt=self.dt, channels=[self.channel])
+        for w in caught:
+            if not issubclass(w.category, LiftOffWarning):
+                warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        return resp, any(issubclass(w.category, LiftOffWarning) for w in caught)
 
     def columns(self, vehicle, system):
-        unit = self._response(vehicle, system).units[0]
-        return (f"peak:{self.channel}", f"rms:{self.channel}"), (unit, unit)
+        unit = self._response(vehicle, system)[0].units[0]
+        return (f"peak:{self.channel}", f"rms:{self.channel}", "lift_off"), (unit, unit, "")
 
     def evaluate(self, vehicles, systems):
         rows = []
         for v, s in zip(vehicles, systems, strict=True):
-            y = self._response(v, s).values[0]
-            rows.append((float(np.max(np.abs(y))), float(np.sqrt(np.mean(y**2)))))
+            resp, lifted = self._response(v, s)
+            y = resp.values[0]
+            rows.append((float(np.max(np.abs(y))), float(np.sqrt(np.mean(y**2))),
+                         float(lifted)))
         return np.array(rows, dtype=float), None
 
 
