@@ -196,6 +196,16 @@ def test_cluster_none_and_bad_scheduler():
         pass
 
 
+def test_cli_json_with_a_crashed_vehicle(capsys, monkeypatch):
+    _spoil(monkeypatch, set())                      # vehicle 6 (index 5) raises
+    code, out, err = run(capsys, "check", "--family", 7, "--seed", 2, "--format", "json")
+    assert code == 1, err
+    data = json.loads(out)
+    assert data["failing_vehicles"] == [6] and "ZeroDivisionError" in \
+        data["failures"][0]["problems"][0]
+    assert None in [c["max_deviation"] for c in data["classes"]]
+
+
 def test_cli_text_report_lists_failing_vehicles(capsys, monkeypatch):
     _spoil(monkeypatch, {1, 2})
     code, out, _ = run(capsys, "check", "--family", 4, "--seed", 2)

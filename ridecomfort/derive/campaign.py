@@ -55,7 +55,8 @@ class ClassSummary:
     count, agree : int
         Vehicles checked, and those that agree.
     max_deviation : float
-        Largest scaled deviation (numeric; 0 symbolic).
+        Largest scaled deviation (numeric; 0 symbolic; ``inf`` when a check
+        raised, ``null`` in JSON).
     max_dof : int
     """
 
@@ -149,7 +150,9 @@ class CampaignResult:
         return {"agree": self.agree, "vehicles": self.count, "seed": self.seed,
                 "axles": list(self.axles), "max_added": self.max_added,
                 "symbolic": self.symbolic, "rtol": self.rtol, "failed": self.failed,
-                "classes": [asdict(c) for c in self.classes],
+                "classes": [dict(asdict(c), max_deviation=c.max_deviation
+                                 if math.isfinite(c.max_deviation) else None)
+                            for c in self.classes],
                 "smallest_failure": smallest.toml if smallest else None,
                 "failures": [{"vehicle": f.index + 1, "n_dof": f.n_dof, "toml": f.toml,
                               "problems": list(f.problems)} for f in self.failures],
