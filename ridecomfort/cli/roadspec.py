@@ -20,6 +20,7 @@ from ..road import (
     Road,
     Sine,
     iso8608,
+    iso8608_fft,
     read_profile_csv,
     track_width,
 )
@@ -57,7 +58,8 @@ ROAD_SHAPES: Mapping[str, Mapping[str, _P]] = {
                 "tracks": ("tracks", "isotropic"), "track_width": (TRACK_WIDTH, None),
                 "n_min": (SPATIAL_FREQUENCY, ISO8608_BAND[0]),
                 "n_max": (SPATIAL_FREQUENCY, ISO8608_BAND[1]),
-                "lines": (LINES, ISO8608_LINES), "track": ("track", "both")},
+                "lines": (LINES, ISO8608_LINES), "track": ("track", "both"),
+                "method": ("method", "harmonic")},
     "csv": {"file": ("path", _REQUIRED), "interp": ("interp", "linear"),
             "track": ("track", "both")},
     "flat": {},
@@ -92,7 +94,7 @@ def _value(shape: str, name: str, kind: Any, text: str) -> Any:
     if isinstance(kind, Limit | Count):
         return kind.check(where, text)
     choices = {"class": tuple(ISO8608_CLASSES), "track": TRACKS, "tracks": TRACK_MODES,
-               "interp": ("linear", "cubic")}.get(kind)
+               "interp": ("linear", "cubic"), "method": ("harmonic", "fft")}.get(kind)
     if choices is not None:
         v = text.upper() if kind == "class" else text.lower()
         if v not in choices:
@@ -174,9 +176,10 @@ def parse_road(spec: str, *, track_width: float | None = None) -> Road:
         require(road_bytes(values["lines"]), what=f"{values['lines']} harmonic lines",
                 option="--road iso8608: lines", remedy="fewer lines")
         tw = values["track_width"] or track_width or DEFAULT_TRACK_WIDTH
-        return iso8608(values["class"], seed=values["seed"], tracks=values["tracks"],
-                       track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
-                       lines=values["lines"], track=tr)
+        make = iso8608_fft if values["method"] == "fft" else iso8608   # same road, by FFT
+        return make(values["class"], seed=values["seed"], tracks=values["tracks"],
+                    track_width=tw, n_min=values["n_min"], n_max=values["n_max"],
+                    lines=values["lines"], track=tr)
     else:  # csv
         road = read_profile_csv(values["file"], interp=values["interp"])
         if tr == "both":
