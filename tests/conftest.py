@@ -1,10 +1,15 @@
-"""Shared test settings: hypothesis profiles.
+"""Shared test settings: hypothesis profiles, the package under test.
 
 ``ci`` (the default) keeps the suite within a few minutes on 2 cores; set
 ``HYPOTHESIS_PROFILE=dev`` for a longer local run.
+
+With ``RIDECOMFORT_REPO`` set (CI's run against the installed wheel, see
+``tests/repository.py``) the session refuses to start unless ridecomfort and
+lagrange are imported from site-packages, not from a source tree.
 """
 
 import os
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
@@ -18,6 +23,26 @@ settings.register_profile(
     print_blob=True,
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def _packages() -> dict[str, Path]:
+    import lagrange
+    import ridecomfort
+
+    return {m.__name__: Path(m.__file__).resolve().parent for m in (ridecomfort, lagrange)}
+
+
+def pytest_report_header(config):
+    return [f"{name} from {where}" for name, where in _packages().items()]
+
+
+def pytest_sessionstart(session):
+    if not os.environ.get("RIDECOMFORT_REPO"):
+        return
+    for name, where in _packages().items():
+        if "site-packages" not in where.parts:
+            raise pytest.UsageError(f"RIDECOMFORT_REPO is set, so {name} must be the installed "
+                                    f"one (site-packages), but it is imported from {where}")
 
 
 @pytest.fixture

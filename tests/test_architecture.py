@@ -1,9 +1,8 @@
 """The README's Architecture section names every module, and only modules that exist."""
 
 import re
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from repository import ROOT
 
 
 def _section() -> str:

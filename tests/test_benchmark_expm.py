@@ -5,11 +5,10 @@ Needs threadpoolctl (in the test extra), which the benchmark uses to limit the B
 
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
+from repository import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
 pytestmark = pytest.mark.slow
 
 

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import doctest
 import re
-from pathlib import Path
+
+from repository import ROOT
 
 from ridecomfort.cli import COMMANDS, build_parser
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = ROOT / "README.md"
 
 
 def test_readme_doctests():

@@ -1,14 +1,12 @@
 """The tables of plausible ranges in CONTRACT.md and the README are the schema's."""
 
 import re
-from pathlib import Path
 
 import pytest
+from repository import ROOT
 
 from ridecomfort import Vehicle, VehicleSpecError
 from ridecomfort.model.schema import QUANTITIES, TABLES
-
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def _table(text: str) -> dict[str, str]:

@@ -43,6 +43,7 @@ from pathlib import Path
 
 import pytest
 import sympy
+from repository import ROOT
 
 from ridecomfort.derive.crosscheck import compare
 from ridecomfort.examples import example_names, load_example
@@ -50,7 +51,6 @@ from ridecomfort.teaching.explain import explain, symbol_table
 from ridecomfort.teaching.html import explain_page, formula_html, induction_page, symbol_html
 from ridecomfort.teaching.induction import walk
 
-ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 SCREENSHOT = DOCS / "teaching-induction.png"
 EXPLAINED = "paper-4-wheel"      # the example whose explain page docs/ keeps

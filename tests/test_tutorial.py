@@ -20,8 +20,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from repository import ROOT
 
-TUTORIAL = Path(__file__).resolve().parent.parent / "docs" / "tutorial.md"
+TUTORIAL = ROOT / "docs" / "tutorial.md"
 OUR_COMMANDS = ("explain", "induction", "paper")
 
 
