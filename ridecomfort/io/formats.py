@@ -1,4 +1,18 @@
-"""Matrices for people (text), for machines (JSON) and for papers (LaTeX)."""
+"""Matrices for people (text), for machines (JSON) and for papers (LaTeX).
+
+Structural zeros.  A derivation that sums terms (the energy side's
+expansion, a condensation) leaves round-off where the pattern has no
+member: ``-5.8e-16`` beside entries of ``1e5``.  The displays for people and
+papers (text, LaTeX, HTML) show a numeric entry as ``0`` when
+
+    |a_ij| <= ZERO_RTOL * max(max_k |a_ik|, max_k |a_kj|),
+
+that is below :data:`ZERO_RTOL` (64 machine epsilons, 1.4e-14) of the largest
+entry of its row and of its column: far below any member the plausible
+ranges of the vehicle file allow (their ratios stay above 1e-13), far above
+the round-off of a sum of a few dozen terms.  The JSON, npz, mat and CSV
+exports keep every number as computed.
+"""
 
 from __future__ import annotations
 
@@ -9,12 +23,18 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .names import MATRIX_NAMES
+
 if TYPE_CHECKING:
     from ..model.system import LinearSystem
 
-__all__ = ["entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
+__all__ = ["ZERO_RTOL", "structural_zeros", "entry_text", "matrix_text", "system_text",
+           "system_json", "system_latex", "latex_name",
            "latex_expr", "latex_bmatrix", "latex_text", "html_entry", "html_matrix", "system_html",
            "system_latex_display"]
+
+#: Relative size below which a numeric entry is shown as 0 (module docstring).
+ZERO_RTOL = 64 * float(np.finfo(float).eps)
 
 MATRIX_TITLES = {
     "M": "inertia matrix M",
@@ -33,6 +53,26 @@ def entry_text(value: Any) -> str:
     return str(value)
 
 
+def structural_zeros(mat) -> Any:
+    """A numeric matrix with its round-off at structural zeros set to 0 (module docstring).
+
+    Symbolic matrices (sympy) come back unchanged.
+
+    Returns
+    -------
+    ndarray (a copy) or the matrix given
+    """
+    if not isinstance(mat, np.ndarray) or mat.dtype.kind not in "fi" or mat.size == 0:
+        return mat
+    a = np.asarray(mat, dtype=float)
+    mag = np.abs(a)
+    if a.ndim == 1:
+        scale = np.full(a.shape, mag.max())
+    else:
+        scale = np.maximum(mag.max(axis=1, keepdims=True), mag.max(axis=0, keepdims=True))
+    return np.where(mag <= ZERO_RTOL * scale, 0.0, a)
+
+
 def _grid(mat) -> list[list[Any]]:
     rows, cols = mat.shape
     return [[mat[i, j] for j in range(cols)] for i in range(rows)]
@@ -45,7 +85,7 @@ def matrix_text(mat, rows: tuple[str, ...], cols: tuple[str, ...],
     ``row_breaks`` and ``col_breaks`` are the indices before which a rule is
     drawn (the block boundaries n | p | m).
     """
-    cells = [[entry_text(v) for v in row] for row in _grid(mat)]
+    cells = [[entry_text(v) for v in row] for row in _grid(structural_zeros(mat))]
     name_w = max([len(r) for r in rows] + [1])
     widths = [max([len(c)] + [len(cells[i][j]) for i in range(len(rows))])
               for j, c in enumerate(cols)]
@@ -71,7 +111,7 @@ def _breaks(system: LinearSystem) -> tuple[int, ...]:
     return tuple(sorted({b for b in (system.n, system.n + system.p) if 0 < b < system.n_dof}))
 
 
-def system_text(system: LinearSystem, names: tuple[str, ...] = ("M", "B", "C", "Kh", "Bh")) -> str:
+def system_text(system: LinearSystem, names: tuple[str, ...] = MATRIX_NAMES) -> str:
     """Each matrix with its DOF names and the block boundaries n | p | m visible."""
     breaks = _breaks(system)
     kind = "symbolic" if system.symbolic else "numeric"
@@ -108,7 +148,7 @@ def system_json(system: LinearSystem) -> dict[str, Any]:
         "inputs": list(system.inputs),
         "sizes": {"n": system.n, "p": system.p, "m": system.m},
     }
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         out[name] = [[_json_entry(v, system.symbolic) for v in row]
                      for row in _grid(system.matrix(name))]
     return out
@@ -126,7 +166,8 @@ def _latex_entry(value: Any, digits: int = 6) -> str:
 
 def matrix_latex(mat, digits: int = 6) -> str:
     """A ``bmatrix`` environment; numbers to `digits` significant digits."""
-    rows = [" & ".join(_latex_entry(v, digits) for v in row) for row in _grid(mat)]
+    rows = [" & ".join(_latex_entry(v, digits) for v in row)
+            for row in _grid(structural_zeros(mat))]
     return "\\begin{bmatrix}\n" + " \\\\\n".join(rows) + "\n\\end{bmatrix}"
 
 
@@ -145,7 +186,7 @@ def system_latex(system: LinearSystem) -> str:
     """
     parts = [f"% q = [{', '.join(system.dof)}]", f"% h = [{', '.join(system.inputs)}]",
              f"% blocks: n = {system.n}, p = {system.p}, m = {system.m}"]
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         tex = "K_h" if name == "Kh" else "B_h" if name == "Bh" else name
         parts.append(f"\\[\n{tex} = {matrix_latex(system.matrix(name), LATEX_DIGITS)}\n\\]")
     return "\n".join(parts) + "\n"
@@ -222,6 +263,7 @@ def html_matrix(mat, rows, cols, row_breaks=(), col_breaks=(),
     `names`: the symbols' LaTeX, as for :func:`latex_expr`.
     """
     esc = html.escape
+    mat = structural_zeros(mat)
 
     def style(i: int | None, j: int | None) -> str:
         rules = []
@@ -251,7 +293,7 @@ def system_html(system: LinearSystem) -> str:
     kind = "symbolic" if system.symbolic else "numeric"
     out = [f"<p>{html.escape(system.method)} assembly, {kind}: n = {system.n}, p = {system.p}, "
            f"m = {system.m} ({system.n_dof} &times; {system.n_dof})</p>"]
-    for name in ("M", "B", "C", "Kh", "Bh"):
+    for name in MATRIX_NAMES:
         square = name in ("M", "B", "C")
         cols = system.dof if square else system.inputs
         out.append(f"<h4>{html.escape(titles[name])}</h4>")
