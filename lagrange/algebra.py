@@ -198,6 +198,7 @@ class NumericAlgebra(Algebra):
         return 0.5
 
 
-#: The two algebras (stateless: one instance each is enough).
+#: The sympy algebra (stateless: one instance of each algebra is enough).
 SYMBOLIC = SymbolicAlgebra()
+#: The numeric algebra: float second-order jets, no sympy.
 NUMERIC = NumericAlgebra()

@@ -166,7 +166,7 @@ def linearize(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | N
 
     Each energy is replaced by its second-order Taylor polynomial in the
     deviations ``dq = q - about``, q', h, h' about ``q = about``, q' = 0,
-    h = 0, h' = 0, and the equations are read off as by :func:`derive`:
+    h = 0, h' = 0, and the equations are read off as by :func:`derive`::
 
         E(about + dq, q', h, h') = E0 + grad E . x + 1/2 x^T (Hess E) x + O(|x|^3)
 

@@ -1,16 +1,16 @@
 """ISO 2631-1 ride comfort: frequency weightings, evaluation figures, comfort reports.
 
-======================  ===============================================================
-:mod:`.weighting`       the weightings Wk, Wd, Wf, Wc, We, Wj of ISO 2631-1:1997 Annex A
-                        (ISO 8041-1:2017 Table 3) and their application to signals
-:mod:`.metrics`         weighted r.m.s., running r.m.s. and MTVV, VDV, crest factor, the
-                        vibration total value, the comfort reactions of Annex C
-:mod:`.points`          where comfort is evaluated: seats and body points, their channels
-:mod:`.results`         what a report holds; the statistics both methods share
+========================  ===============================================================
+:mod:`.weighting`         the weightings Wk, Wd, Wf, Wc, We, Wj of ISO 2631-1:1997 Annex A
+                          (ISO 8041-1:2017 Table 3) and their application to signals
+:mod:`.metrics`           weighted r.m.s., running r.m.s. and MTVV, VDV, crest factor, the
+                          vibration total value, the comfort reactions of Annex C
+:mod:`.points`            where comfort is evaluated: seats and body points, their channels
+:mod:`.results`           what a report holds; the statistics both methods share
 :mod:`.frequency_domain`  comfort on a random road, exactly, from the response PSD
-:mod:`.time_domain`     comfort from a simulated, weighted record
-:mod:`.report`          ``comfort_report`` (either method) and ``speed_sweep``
-======================  ===============================================================
+:mod:`.time_domain`       comfort from a simulated, weighted record
+:mod:`.report`            ``comfort_report`` (either method) and ``speed_sweep``
+========================  ===============================================================
 """
 
 from .frequency_domain import ISO2631_BAND_HZ, frequency_comfort
