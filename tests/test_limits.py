@@ -9,6 +9,7 @@ import time
 
 import numpy as np
 import pytest
+from repository import ROOT
 
 from ridecomfort.dynamics import limits, resources
 from ridecomfort.dynamics.figures import refine_peak
@@ -169,9 +170,8 @@ def test_refine_peak_finds_the_true_peak_between_the_points():
 
 
 def test_the_readme_states_every_range_as_declared():
-    from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
     table = text.split("#### Plausible ranges of the options", 1)[1].split("\n\n", 3)[2]
     rows = {line.split("|")[1].strip(): line.split("|")[2].strip()
             for line in table.splitlines()[2:]}
