@@ -138,6 +138,10 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
         Float beyond double range anywhere in an energy, or float
         coefficients whose product or sum overflows.
 
+    See Also
+    --------
+    linearize : the same from non-polynomial (exact) kinematics.
+
     Examples
     --------
     A mass on a spring under gravity:
@@ -147,10 +151,6 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
     >>> eom = derive(m*v**2/2, k*x**2/2 + m*g*x, 0, [x], [v])
     >>> eom.M, eom.C, eom.F
     (Matrix([[m]]), Matrix([[k]]), Matrix([[-g*m]]))
-
-    See Also
-    --------
-    linearize : the same from non-polynomial (exact) kinematics.
     """
     if _numeric(q):
         from .numeric import derive_numeric

@@ -25,8 +25,9 @@ from ..exceptions import InputError
 
 __all__ = ["AXIS_WEIGHTINGS", "ComfortPoint", "MassPoint", "comfort_point", "comfort_points"]
 
-#: The weighting of each axis of a point (ISO 2631-1:1997, Table 1 and 8.2.2):
-#: vertical acceleration Wk, rotational (roll rx, pitch ry) acceleration We.
+#: The weighting of each axis of a point (ISO 2631-1:1997, Table 1 and 8.2.2).
+#:
+#: Vertical acceleration Wk, rotational (roll rx, pitch ry) acceleration We.
 AXIS_WEIGHTINGS = {"z": "Wk", "rx": "We", "ry": "We"}
 
 

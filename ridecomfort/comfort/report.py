@@ -43,10 +43,14 @@ def comfort_report(system, road, *, vehicle=None, speed: float, method: str | No
 
     Parameters
     ----------
+    system, road, vehicle, speed, duration, points
+        As :func:`frequency_comfort` and :func:`time_comfort`: the equations,
+        the road, the description (default ``system.vehicle``), the speed in
+        m/s, T of the VDV in s, the points (default: the seats).
     method : {"frequency", "time"}, optional
         Default: ``"frequency"`` for a random road (one with a spectrum),
         ``"time"`` otherwise.
-    options
+    **options
         Passed on: ``band``, ``rtol`` (frequency); ``dt``, ``settle``,
         ``method`` as ``integrator`` (time).  Others are an error.
     """
@@ -75,9 +79,11 @@ def speed_sweep(system, road, *, vehicle=None, speeds: Iterable[float], **option
 
     Parameters
     ----------
+    system, road, vehicle
+        As :func:`comfort_report`.
     speeds : iterable of float, m/s
         Each > 0.
-    options
+    **options
         As :func:`comfort_report` (``method``, ``duration``, ``points``, ...).
     """
     vehicle = report_vehicle(system, vehicle)

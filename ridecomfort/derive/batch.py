@@ -382,6 +382,14 @@ def batch_frequencies(vehicle: Vehicle, values: Mapping[str, Any] | None = None,
     ``topology(vehicle).frequencies(values, workers=workers)``; see
     :meth:`Topology.frequencies`.
 
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Sets the topology and the values of the parameters not in `values`.
+    values, workers
+        As :meth:`Topology.frequencies`: the parameters' values per set, the
+        threads that share the batch.
+
     Returns
     -------
     ndarray, shape (n_sets, n_dof), Hz

@@ -97,7 +97,13 @@ def example_text(name: str) -> str:
 
 
 def load_example(name: str) -> Vehicle:
-    """The built-in example `name` as a validated :class:`~ridecomfort.model.vehicle.Vehicle`."""
+    """The built-in example `name` as a validated :class:`~ridecomfort.model.vehicle.Vehicle`.
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`example_names`.
+    """
     return loads(example_text(name), source=f"example {name}")
 
 

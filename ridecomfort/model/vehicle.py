@@ -349,6 +349,13 @@ class Vehicle:
 def loads(text: str, *, source: str = "<string>") -> Vehicle:
     """Read a vehicle description from TOML text.
 
+    Parameters
+    ----------
+    text : str
+        The TOML (CONTRACT.md section 3).
+    source : str
+        Where the text comes from, named in the messages.
+
     Raises
     ------
     VehicleSpecError
@@ -401,6 +408,11 @@ def read_text_capped(path: str | Path, limit: int, what: str) -> str:
 
 def load(path: str | Path) -> Vehicle:
     """Read a vehicle description from a TOML file (at most :data:`MAX_FILE_BYTES`).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (CONTRACT.md section 3); its name is the ``source`` of the messages.
 
     Raises
     ------

@@ -50,8 +50,9 @@ __all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_BAND", "ISO8608_CLASSES", "IS
            "ISO8608_N0", "TRACK_MODES", "iso8608_psd",
            "isotropic_coherence", "iso8608"]
 
-#: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m),
-#: at n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
+#: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m).
+#:
+#: At n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
 #: its bounds are half and twice the mean (A has no lower, H no upper bound).
 ISO8608_CLASSES: Mapping[str, float] = {
     c: 16e-6 * 4.0**k for k, c in enumerate("ABCDEFGH")

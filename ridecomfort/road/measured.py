@@ -118,6 +118,13 @@ def read_profile_csv(path: str | Path, *, interp: str = "linear") -> Road:
     A first row that is not numeric is taken as a header.  With two columns
     the one profile is used for both tracks.
 
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    interp : {"linear", "cubic"}
+        How the heights are interpolated between the measured points.
+
     Raises
     ------
     InputError

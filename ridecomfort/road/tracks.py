@@ -134,6 +134,10 @@ def track_width(vehicle) -> float:
     tracks (there the width only sets the coherence of the two tracks whose
     mean its wheels see).  The default B of an isotropic ISO 8608 road for
     this vehicle.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
     """
     halves = [a.half_track for a in vehicle.axles if a.half_track is not None]
     return 2.0 * float(np.mean(halves)) if halves else DEFAULT_TRACK_WIDTH
@@ -145,13 +149,22 @@ def wheel_offsets(vehicle) -> np.ndarray:
     Shape (n_inputs,), in the vehicle's input order (``h1L``, ``h1R``, ...):
     the wheel sees ``s = v t - offset`` (CONTRACT.md section 8), so its input is
     the front input delayed by ``offset / v``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
     """
     xf = max(a.x for a in vehicle.axles)
     return np.array([xf - w.x for w in vehicle.wheels], dtype=float)
 
 
 def wheel_tracks(vehicle) -> tuple[str, ...]:
-    """The track of each road input: ``"L"``, ``"R"``, or ``""`` (plane model: the mean)."""
+    """The track of each road input: ``"L"``, ``"R"``, or ``""`` (plane model: the mean).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    """
     return tuple(w.side for w in vehicle.wheels)
 
 

@@ -281,6 +281,11 @@ def _options(options: dict[str, Any]) -> dict[str, Any]:
 def vehicles(**options: Any) -> st.SearchStrategy[Vehicle]:
     """Valid :class:`~ridecomfort.Vehicle` objects; the options are :func:`vehicle_dicts`'s.
 
+    Parameters
+    ----------
+    **options
+        Any of :func:`vehicle_dicts`'s.
+
     Raises
     ------
     TypeError
@@ -290,5 +295,11 @@ def vehicles(**options: Any) -> st.SearchStrategy[Vehicle]:
 
 
 def vehicle_tomls(**options: Any) -> st.SearchStrategy[str]:
-    """The TOML text of valid vehicle files, for a tool that reads files (see :func:`vehicles`)."""
+    """The TOML text of valid vehicle files, for a tool that reads files (see :func:`vehicles`).
+
+    Parameters
+    ----------
+    **options
+        Any of :func:`vehicle_dicts`'s.
+    """
     return vehicles(**options).map(Vehicle.to_toml)
