@@ -15,9 +15,10 @@ Build (from the repository; needs the ``docs`` extra)::
   no docstring, a parameter left out or one documented that the signature
   does not have, a section numpydoc cannot parse.
 - :func:`_check_public_names`: every name in the ``__all__`` of a public
-  module (:data:`PUBLIC`) is on a page of the API reference, no page
-  documents a name that is not public, and every public constant has a
-  docstring (a ``#:`` comment).
+  module (:data:`PUBLIC`) is on a page of the API reference, and no page
+  documents a name that is not public; :func:`_docstring_shown`: every
+  documented object shows a docstring (a constant its ``#:`` comment), and
+  every function documents its parameters.
 """
 
 from __future__ import annotations
@@ -77,10 +78,17 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False  # type lines carry shapes and units: text, not references
 numpydoc_attributes_as_param_list = False
-# GL08 no docstring; PR01 a parameter not documented; PR02 a documented parameter that the
-# signature does not have; GL07 sections out of order; SS01 no summary line
-numpydoc_validation_checks = {"GL08", "PR01", "PR02", "GL07", "SS01"}
-numpydoc_validation_exclude = {r"\._[a-z]", r"\.__[a-z]+__$"}
+# PR02 a documented parameter that the signature does not have; GL07 sections out of order;
+# SS01 no summary line.  Two more checks are _docstring_shown's: an object whose page would
+# show no docstring (numpydoc's GL08 also flags a method whose docstring is inherited), and
+# numpydoc's PR01 (a parameter not documented) for functions (a class documents its fields
+# under Attributes, a method's few parameters in its sentence)
+numpydoc_validation_checks = {"PR02", "GL07", "SS01"}
+numpydoc_validation_exclude = {
+    r"\._[a-z]", r"\.__[a-z]+__$",
+    # hypothesis strategies (@composite) are made at run time: numpydoc cannot read their source
+    r"^ridecomfort\.testing\.(vehicles|vehicle_dicts|vehicle_tomls|axle_dicts|added_mass_dicts)$",
+}
 
 nitpicky = True
 nitpick_ignore_regex = [
@@ -211,6 +219,53 @@ def _include_readme_part(app, relative_path, parent_docname, content) -> None:
     content[0] = "\n".join(line if start <= i < end else "" for i, line in enumerate(lines))
 
 
+# -- Docstrings: shown, and their parameters documented ----------------------------------------
+
+
+def _constant_doc(app, what, name, obj, options, lines) -> None:
+    """A public constant's docstring: the ``#:`` comment where it is defined.
+
+    autodoc looks for it in the module it documents the constant under
+    (``ridecomfort.comfort``), which only imports it, and shows the docstring
+    of the value's type instead (``float``'s).
+    """
+    if what != "data":
+        return
+    from sphinx.pycode import ModuleAnalyzer
+
+    module_name, _, attr = name.rpartition(".")
+    for source in sorted(m for m in sys.modules if m == module_name
+                         or m.startswith(module_name + ".")):
+        if vars(sys.modules[source]).get(attr, _MISSING) is not obj:
+            continue
+        try:
+            docs = ModuleAnalyzer.for_module(source).find_attr_docs()
+        except Exception:  # noqa: BLE001 - a module without source
+            continue
+        if ("", attr) in docs:
+            lines[:] = list(docs[("", attr)])
+            return
+    lines[:] = []
+
+
+def _docstring_shown(app, what, name, obj, options, lines) -> None:
+    """Warn when a documented object shows no docstring, or a function leaves a parameter out."""
+    if what == "module" or name.rpartition(".")[2].startswith("_"):
+        return
+    if not any(line.strip() for line in lines):
+        _logger.warning(f"{name} has no docstring", type="ridecomfort", subtype="docstring")
+    elif what == "function":
+        from numpydoc.validate import validate
+
+        try:
+            errors = validate(name)["errors"]
+        except (OSError, TypeError):  # no source to read (a function made at run time)
+            errors = []
+        for code, message in errors:
+            if code == "PR01":
+                _logger.warning(f"{name}: {message}", type="ridecomfort", subtype="docstring")
+
+
 # -- Every public name documented ---------------------------------------------------------------
 
 #: The public modules: their ``__all__`` is the public API (README, "What is public").  A
@@ -235,27 +290,6 @@ def _documented(env) -> set[str]:
     names = set(env.domaindata["py"]["objects"])
     names |= set(env.domaindata["py"].get("modules", {}))
     return names
-
-
-def _attribute_doc(module, name: str) -> bool:
-    """Whether the module that defines the constant ``name`` gives it a docstring."""
-    from sphinx.pycode import ModuleAnalyzer
-
-    for source in (module.__name__, *_submodules(module)):
-        try:
-            docs = ModuleAnalyzer.for_module(source).find_attr_docs()
-        except Exception:  # noqa: BLE001 - a module without source
-            continue
-        if ("", name) in docs and any(line.strip() for line in docs[("", name)]):
-            return True
-    return False
-
-
-def _submodules(module) -> list[str]:
-    return sorted({m.__name__ for m in vars(module).values()
-                   if inspect.ismodule(m) and m.__name__.startswith(module.__name__ + ".")}
-                  | {getattr(v, "__module__", "") for v in vars(module).values()
-                     if getattr(v, "__module__", "").startswith(module.__name__ + ".")})
 
 
 def _public_objects() -> dict[int, str]:
@@ -352,11 +386,6 @@ def _check_public_names(app, env) -> None:
             if full not in documented:
                 _logger.warning(f"public name {full} is not in the API reference "
                                 f"(docs/api/*.rst)", type="ridecomfort", subtype="public")
-                continue
-            if not (inspect.ismodule(value) or inspect.isclass(value) or callable(value)) \
-                    and not attr.startswith("__") and not _attribute_doc(module, attr):
-                _logger.warning(f"public constant {full} has no docstring (a '#:' comment "
-                                f"where it is defined)", type="ridecomfort", subtype="public")
     prefixes = tuple(f"{name}." for name, _ in _public_modules())
     for full in sorted(documented):
         owner = full.rsplit(".", 1)[0]
@@ -367,7 +396,12 @@ def _check_public_names(app, env) -> None:
 
 
 def setup(app):
+    from pygments.lexers.special import TextLexer
+
+    app.add_lexer("csv", TextLexer)  # the README's CSV files, shown as they are
     app.add_transform(MarkdownDoctests)
+    app.connect("autodoc-process-docstring", _constant_doc, priority=300)
+    app.connect("autodoc-process-docstring", _docstring_shown, priority=400)
     app.connect("include-read", _include_readme_part)
     app.connect("env-check-consistency", _check_public_names)
     app.connect("missing-reference", _resolve_by_object)
