@@ -102,7 +102,16 @@ nitpick_ignore_regex = [
     (r"py:class", r".*[\[\]].*"),
 ]
 
-doctest_global_setup = "import numpy as np"
+# the docstrings' examples use the names of their own module, as pytest's doctests see them;
+# here they run on the API pages, with the public names
+doctest_global_setup = """
+import numpy as np
+from lagrange import *
+from ridecomfort import *
+from ridecomfort.comfort import *
+from ridecomfort.road import *
+from ridecomfort.testing import *
+"""
 
 # -- HTML --------------------------------------------------------------------------------------
 
