@@ -138,6 +138,10 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
         Float beyond double range anywhere in an energy, or float
         coefficients whose product or sum overflows.
 
+    See Also
+    --------
+    linearize : the same from non-polynomial (exact) kinematics.
+
     Examples
     --------
     A mass on a spring under gravity:
@@ -147,10 +151,6 @@ def derive(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | None
     >>> eom = derive(m*v**2/2, k*x**2/2 + m*g*x, 0, [x], [v])
     >>> eom.M, eom.C, eom.F
     (Matrix([[m]]), Matrix([[k]]), Matrix([[-g*m]]))
-
-    See Also
-    --------
-    linearize : the same from non-polynomial (exact) kinematics.
     """
     if _numeric(q):
         from .numeric import derive_numeric
@@ -166,7 +166,7 @@ def linearize(T: Any, Pi: Any, R: Any, q: Sequence[Any], qdot: Sequence[Any] | N
 
     Each energy is replaced by its second-order Taylor polynomial in the
     deviations ``dq = q - about``, q', h, h' about ``q = about``, q' = 0,
-    h = 0, h' = 0, and the equations are read off as by :func:`derive`:
+    h = 0, h' = 0, and the equations are read off as by :func:`derive`::
 
         E(about + dq, q', h, h') = E0 + grad E . x + 1/2 x^T (Hess E) x + O(|x|^3)
 

@@ -37,10 +37,11 @@ from clidoc import (
     run_block,
     session,
 )
+from repository import ROOT
 
 from ridecomfort.cli import COMMANDS, build_parser
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = ROOT / "README.md"
 TEXT = README.read_text(encoding="utf-8")
 CONSOLE = console_blocks(TEXT)
 FILES = files(TEXT)

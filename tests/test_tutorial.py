@@ -15,12 +15,12 @@ After a deliberate change of an output, regenerate the file with
 from __future__ import annotations
 
 import doctest
-from pathlib import Path
 
 import pytest
 from clidoc import blocks, console_blocks, difference, expected_status, files, matches, run_block
+from repository import ROOT
 
-TUTORIAL = Path(__file__).resolve().parent.parent / "docs" / "tutorial.md"
+TUTORIAL = ROOT / "docs" / "tutorial.md"
 OUR_COMMANDS = ("explain", "induction", "paper")
 
 TEXT = TUTORIAL.read_text(encoding="utf-8")

@@ -17,9 +17,11 @@ Numbers are read by :func:`float` and must be finite; nothing is evaluated.
 from __future__ import annotations
 
 import re
+from typing import Any
 
 import numpy as np
 
+from ..design.keys import KeyPath
 from ..design.space import Distribution, LogUniform, Normal, Uniform, grid, random_design
 from ..exceptions import InputError
 from ..model.validate import finite
@@ -119,14 +121,14 @@ def parse_design(sets: list[str], *, samples: int | None = None, seed: int = 0,
     if not sets:
         raise InputError("--set: give at least one, e.g. --set axle[1].damper=1000:4000:7")
     random = samples is not None
-    spec = {}
+    spec: dict[str | KeyPath, Any] = {}
     for text in sets:
         key, value = parse_set(text, random=random)
         if key in spec:
             raise InputError(f"--set {key}: given twice")
         spec[key] = value
     nom = None if nominal is None else [nominal[k] for k in spec]
-    if random:
+    if samples is not None:
         if not any(isinstance(v, Distribution) for v in spec.values()):
             raise InputError("--samples: no --set draws anything (give LO:HI or a "
                              "distribution such as normal(MU,SIGMA))")

@@ -408,6 +408,14 @@ def batch_frequencies(vehicle: Vehicle, values: Mapping[str, Any] | None = None,
     ``topology(vehicle).frequencies(values, workers=workers)``; see
     :meth:`Topology.frequencies`.
 
+    Parameters
+    ----------
+    vehicle : Vehicle
+        Sets the topology and the values of the parameters not in `values`.
+    values, workers
+        As :meth:`Topology.frequencies`: the parameters' values per set, the
+        threads that share the batch.
+
     Returns
     -------
     ndarray, shape (n_sets, n_dof), Hz
@@ -553,6 +561,7 @@ def _damped_one(lam: np.ndarray, disp: np.ndarray, real: np.ndarray, n: int, w: 
                 score = float(abs(np.vdot(raw[:, ridx[a]], raw[:, ridx[b]])) ** 2)
                 if best is None or score > best[0] + 1e-12:
                     best = (score, a, b)
+        assert best is not None                   # two or more left: one pair scored
         _, a, b = best
         left.remove(a)
         left.remove(b)

@@ -195,11 +195,10 @@ def description(source: Any) -> dict[str, Any]:
         try:
             data = tomllib.loads(text)
         except (tomllib.TOMLDecodeError, RecursionError, ValueError):
-            data = None
-        if data is None:
             from ..model.vehicle import loads
 
-            loads(text, source=str(source))        # the reader's own message
+            loads(text, source=str(source))        # raises, with the reader's own message
+            raise                                  # pragma: no cover - loads raised
     else:
         raise InputError(f"vehicle: expected a Vehicle, a mapping or a TOML path, got "
                          f"{type(source).__name__}")

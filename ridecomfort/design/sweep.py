@@ -243,6 +243,7 @@ def evaluate_chunk(data: Mapping[str, Any], keys: tuple[str, ...], metric: Metri
     values, shapes = metric.evaluate(vehicles, [assemble(v) for v in vehicles])
     out: dict[str, np.ndarray] = {"values": values[:k]}
     if metric.tracked:
+        assert shapes is not None                 # a tracked metric gives the mode shapes
         perm = np.empty((k, shapes.shape[2]), dtype=np.int64)
         mac = np.empty(k)
         for j in range(k):
@@ -348,6 +349,7 @@ def sweep(vehicle: Any, design: Design, metric: Metric, *, client: Any = None,
                            tuple(col_units), values, (), np.zeros((n, 0), dtype=np.int64),
                            design)
     _, base_shapes = metric.evaluate([base], [base_system])
+    assert base_shapes is not None                # a tracked metric gives the mode shapes
     labels = mode_labels(base_shapes[0], base.dof)
     n_modes = len(labels)
     nq = len(metric.quantities)

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..exceptions import InputError
 from ..model.validate import finite
@@ -51,8 +52,9 @@ __all__ = ["Harmonic", "Iso8608Spectrum", "ISO8608_BAND", "ISO8608_CLASSES", "IS
            "isotropic_coherence", "iso8608", "GriddedHarmonic", "gridded", "iso8608_fft",
            "FFT_STEP_FRACTION"]
 
-#: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m),
-#: at n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
+#: ISO 8608:2016 road classes: geometric mean of Gd(n0), m³ (m² per cycle/m).
+#:
+#: At n0 = 0.1 cycles/m, waviness w = 2.  Class k (A = 0) has 16e-6 * 4**k;
 #: its bounds are half and twice the mean (A has no lower, H no upper bound).
 ISO8608_CLASSES: Mapping[str, float] = {
     c: 16e-6 * 4.0**k for k, c in enumerate("ABCDEFGH")
@@ -104,10 +106,10 @@ class Harmonic(Profile):
         top = float(np.max(self.frequencies)) if self.frequencies.size else 0.0
         return 1.0 / top if top > 0 else math.inf
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return self._eval(s, False)
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return self._eval(s, True)
 
     @cached_property
@@ -440,7 +442,8 @@ class GriddedHarmonic(Profile):
         from scipy.fft import ifft, next_fast_len
 
         hm = self.harmonic
-        grids, small = [], []
+        grids: list[list[tuple]] = []             # runs of one grid spacing each
+        small: list[tuple[int, int]] = []
         for lo, hi in hm._runs:
             if hi - lo < 16:
                 small.append((lo, hi))
@@ -542,10 +545,10 @@ class GriddedHarmonic(Profile):
             dh += rest.slope(s)
         return h, dh
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return self._both(s)[0]
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return self._both(s)[1]
 
     def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -563,6 +566,18 @@ def gridded(road: Road, *, step: float) -> Road:
 
     Other tracks (flat, shapes) are kept; a track shared by both sides stays
     shared.  The description says so.
+
+    Parameters
+    ----------
+    road : Road
+        A road whose random tracks are :class:`Harmonic` (as :func:`iso8608` makes).
+    step : float, m
+        The grid step of the inverse FFT (:func:`iso8608_fft` takes
+        :data:`FFT_STEP_FRACTION` / n_max).
+
+    Returns
+    -------
+    Road
     """
     done: dict[int, Profile] = {}
 
@@ -632,5 +647,7 @@ def iso8608_fft(road_class: str, *, seed: int = 0, tracks: str = "isotropic",
     road = iso8608(road_class, seed=seed, tracks=tracks, track_width=track_width, n_min=n_min,
                    n_max=n_max, lines=lines, track=track)
     if step is None:
-        step = FFT_STEP_FRACTION / road.spectrum.n_max
+        spectrum = road.spectrum
+        assert spectrum is not None                   # iso8608 always sets it
+        step = FFT_STEP_FRACTION / spectrum.n_max
     return gridded(road, step=step)

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..exceptions import InputError
 from .limits import PROFILE_DISTANCE, PROFILE_HEIGHT, PROFILE_SPACING, show
@@ -57,14 +58,14 @@ class Measured(Profile):
         """The smallest spacing of the points, m."""
         return float(np.min(np.diff(self.distance)))
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         if self._spline is None:
             return np.interp(s, self.distance, self.heights)
         c = np.clip(s, self.distance[0], self.distance[-1])
         return self._spline(c)
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         inside = (s >= self.distance[0]) & (s <= self.distance[-1])
         if self._spline is None:
@@ -117,6 +118,13 @@ def read_profile_csv(path: str | Path, *, interp: str = "linear") -> Road:
 
     A first row that is not numeric is taken as a header.  With two columns
     the one profile is used for both tracks.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    interp : {"linear", "cubic"}
+        How the heights are interpolated between the measured points.
 
     Raises
     ------

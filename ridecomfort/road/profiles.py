@@ -24,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .limits import HEIGHT, LENGTH, SIGNED_HEIGHT, START, Limit
 
@@ -67,10 +68,10 @@ class Profile:
         """
         return math.inf
 
-    def height(self, s) -> np.ndarray:  # pragma: no cover - interface
+    def height(self, s: ArrayLike) -> np.ndarray:  # pragma: no cover - interface
         raise NotImplementedError
 
-    def slope(self, s) -> np.ndarray:  # pragma: no cover - interface
+    def slope(self, s: ArrayLike) -> np.ndarray:  # pragma: no cover - interface
         raise NotImplementedError
 
     def height_grid(self, start: float, step: float, count: int) -> np.ndarray:
@@ -95,10 +96,10 @@ class Profile:
 class Flat(Profile):
     """A level road, h = 0."""
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return np.zeros_like(_asarray(s))
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return np.zeros_like(_asarray(s))
 
 
@@ -152,10 +153,10 @@ class Bump(Profile):
     def feature(self) -> float:
         return self.length
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return _cosine_bump(s, self.peak, self.length, self.start)[0]
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return _cosine_bump(s, self.peak, self.length, self.start)[1]
 
     def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -184,10 +185,10 @@ class Pothole(Profile):
     def feature(self) -> float:
         return self.length
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return _cosine_bump(s, -self.depth, self.length, self.start)[0]
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return _cosine_bump(s, -self.depth, self.length, self.start)[1]
 
     def grid(self, start: float, step: float, count: int) -> tuple[np.ndarray, np.ndarray]:
@@ -216,12 +217,12 @@ class Sine(Profile):
     def feature(self) -> float:
         return self.wavelength
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         arg = 2.0 * math.pi * (s - self.start) / self.wavelength
         return np.where(s >= self.start, self.amplitude * np.sin(arg), 0.0)
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         k = 2.0 * math.pi / self.wavelength
         arg = k * (s - self.start)
@@ -252,12 +253,12 @@ class Ramp(Profile):
     def feature(self) -> float:
         return self.length
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         u = np.clip((s - self.start) / self.length, 0.0, 1.0)
         return 0.5 * self.step * (1.0 - np.cos(math.pi * u))
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         s = _asarray(s)
         u = (s - self.start) / self.length
         inside = (u >= 0.0) & (u <= 1.0)
@@ -289,10 +290,10 @@ class SumProfile(Profile):
     def feature(self) -> float:
         return min(p.feature for p in self.terms)
 
-    def height(self, s) -> np.ndarray:
+    def height(self, s: ArrayLike) -> np.ndarray:
         return sum((p.height(s) for p in self.terms), np.zeros_like(_asarray(s)))
 
-    def slope(self, s) -> np.ndarray:
+    def slope(self, s: ArrayLike) -> np.ndarray:
         return sum((p.slope(s) for p in self.terms), np.zeros_like(_asarray(s)))
 
     def height_grid(self, start: float, step: float, count: int) -> np.ndarray:
