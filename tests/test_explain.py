@@ -270,13 +270,12 @@ def test_roles_are_where_the_symbols_stand_in_the_parameter_table():
 
 
 def test_the_papers_way_of_writing_each_symbol():
-    """The table's names are the paper's: as io.formats writes every bare symbol it knows."""
+    """The table's names are the paper's: as io.formats writes every symbol (one table)."""
     known = 0
     for name in example_names():
         for s, role in symbol_table(load_example(name)).items():
-            if latex_name(s) != str(s) or role.name.sub == "":
-                assert role.name.latex == latex_name(s), (name, s)
-                known += 1
+            assert role.name.latex == latex_name(s), (name, s)
+            known += 1
     assert known > 60
 
 

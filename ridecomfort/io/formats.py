@@ -13,8 +13,8 @@ if TYPE_CHECKING:
     from ..model.system import LinearSystem
 
 __all__ = ["entry_text", "matrix_text", "system_text", "system_json", "system_latex", "latex_name",
-           "latex_expr", "latex_bmatrix", "latex_text", "html_entry", "html_matrix", "system_html",
-           "system_latex_display"]
+           "latex_parts", "NOTATION", "latex_expr", "latex_bmatrix", "latex_text", "html_entry",
+           "html_matrix", "system_html", "system_latex_display"]
 
 MATRIX_TITLES = {
     "M": "inertia matrix M",
@@ -153,26 +153,68 @@ def system_latex(system: LinearSystem) -> str:
 
 # -- LaTeX and HTML of symbols, matrices and systems (also Jupyter's displays) --------
 
-_LATEX_PATTERNS = (
-    (re.compile(r"^(cc|bc|dx|dy)(\d+)_(\d+)$"), lambda g: f"{g[1]}_{{{g[2]},{g[3]}}}"),
-    (re.compile(r"^cg(\d+)$"), lambda g: f"c_{{g{g[1]}}}"),
-    (re.compile(r"^kg(\d+)$"), lambda g: f"k_{{g{g[1]}}}"),
-    (re.compile(r"^mu(\d+)$"), lambda g: f"m_{{u{g[1]}}}"),
-    (re.compile(r"^e([XY])(\d+)$"), lambda g: f"e_{{{g[1]}{g[2]}}}"),
-    (re.compile(r"^I(xa|ya)(\d+)$"), lambda g: f"I_{{{g[1]}{g[2]}}}"),
-    (re.compile(r"^I([xy])$"), lambda g: f"I_{{{g[1]}}}"),
-    (re.compile(r"^(cc|bc|[abckm])(\d+)$"), lambda g: f"{g[1]}_{{{g[2]}}}"),
-)
+#: How the paper writes each kind of symbol, for both sets of CONTRACT.md section 6 (the
+#: paper's and the description's): the letters of the name -> (base, subscript letters).  The
+#: index follows the subscript letters (``cg2`` -> ``c_{g2}``), a mount's with a comma
+#: (``cc2_3`` -> ``cc_{2,3}``).  The one table of these names: ``matrices --format latex``,
+#: the teaching output and its pages all write a symbol by it, and the LaTeX reader
+#: (:func:`ridecomfort.io.latex.symbol_name`) is its inverse, joining base and subscript.
+#: It is here because io is the lowest layer: it knows names, not vehicles, so the
+#: writers above it (teaching, cli) use it and nothing here imports them.
+NOTATION: dict[str, tuple[str, str]] = {
+    # the paper's symbols (the formal side's)
+    "M": ("M", ""), "Ix": ("I", "x"), "Iy": ("I", "y"), "g": ("g", ""),
+    "a": ("a", ""), "b": ("b", ""), "c": ("c", ""), "k": ("k", ""),
+    "cg": ("c", "g"), "kg": ("k", "g"), "mu": ("m", "u"),
+    "ks": ("k", "s"), "s": ("s", ""), "mb": ("m", "b"), "Ib": ("I", "b"),
+    "m": ("m", ""), "Ixa": ("I", "xa"), "Iya": ("I", "ya"), "eX": ("e", "X"), "eY": ("e", "Y"),
+    "cc": ("cc", ""), "bc": ("bc", ""), "dx": ("dx", ""), "dy": ("dy", ""),
+    # the description's symbols (the energy side's), where they differ
+    "x": ("x", ""), "cr": ("c", "r"), "kr": ("k", "r"), "i": ("i", ""), "ik": ("i", "k"),
+    "ka": ("k", "a"), "ia": ("i", "a"),
+}
+#: Letters that name one symbol without an index; and those that also take a mount's index.
+_UNINDEXED = frozenset({"M", "Ix", "Iy", "g"})
+_MOUNT = frozenset({"cc", "bc", "dx", "dy"})
+_SYMBOL_NAME = re.compile(r"([A-Za-z]+)(?:(\d+)(?:_(\d+))?)?")
+
+
+def latex_parts(symbol: Any) -> tuple[str, str] | None:
+    """How the paper writes a symbol, as (base, subscript): ``cg2`` -> ``("c", "g2")``.
+
+    Read from :data:`NOTATION`; ``cc2_3`` -> ``("cc", "2,3")``, ``M`` -> ``("M", "")``.
+    None for a name the table does not know (it is then written as it is).
+
+    Examples
+    --------
+    >>> latex_parts("ks1"), latex_parts("cc2_3"), latex_parts("Iy"), latex_parts("w1")
+    (('k', 's1'), ('cc', '2,3'), ('I', 'y'), None)
+    """
+    g = _SYMBOL_NAME.fullmatch(str(symbol))
+    if g is None or g[1] not in NOTATION:
+        return None
+    letters, index, mount = g[1], g[2], g[3]
+    if (index is None) != (letters in _UNINDEXED) or (mount is not None and letters not in _MOUNT):
+        return None
+    base, sub = NOTATION[letters]
+    return base, sub + (index or "") + (f",{mount}" if mount is not None else "")
 
 
 def latex_name(symbol: Any) -> str:
-    """The paper's way of writing a symbol: ``eY1`` -> ``e_{Y1}``, ``cg2`` -> ``c_{g2}``."""
-    name = str(symbol)
-    for pattern, build in _LATEX_PATTERNS:
-        g = pattern.match(name)
-        if g:
-            return build(g)
-    return name
+    """The paper's way of writing a symbol: ``eY1`` -> ``e_{Y1}``, ``ks2`` -> ``k_{s2}``.
+
+    By :data:`NOTATION` (:func:`latex_parts`); a name it does not know is written as it is.
+
+    Examples
+    --------
+    >>> [latex_name(s) for s in ("cg2", "cc1_2", "mb1", "cr1", "M", "Ix")]
+    ['c_{g2}', 'cc_{1,2}', 'm_{b1}', 'c_{r1}', 'M', 'I_{x}']
+    """
+    parts = latex_parts(symbol)
+    if parts is None:
+        return str(symbol)
+    base, sub = parts
+    return f"{base}_{{{sub}}}" if sub else base
 
 
 def latex_expr(value: Any, names: Mapping[Any, str] | None = None) -> str:

@@ -33,13 +33,14 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from ..io.formats import latex_parts
 from ..model.vehicle import Vehicle
 
 __all__ = [
     "STIFFNESS", "DAMPING", "INERTIA", "GEOMETRY", "RATE_KINDS",
     "Quantity", "QUANTITIES", "SymbolName", "SymbolRole", "Term", "Coordinate",
     "symbol_table", "attribute", "terms", "coordinates", "input_keys", "owner_label", "OWNER_WORDS",
-    "damper_for_spring", "symbol_names",
+    "damper_for_spring", "symbol_names", "own_symbols", "ATTACHED",
 ]
 
 STIFFNESS, DAMPING, INERTIA, GEOMETRY = "stiffness", "damping", "inertia", "geometry"
@@ -60,73 +61,99 @@ class Quantity:
     role : str
         ``"tire"``; ``{value}`` is replaced by the record's value (``"position x = -a2"``).
     kind : {"stiffness", "damping", "inertia", "geometry"}
-    base, sub : str
-        How the paper writes the symbol: ``c`` with subscript ``g{index}`` is c_g2;
-        ``{index}`` is the record's index (``"2"``, a mount ``"2,3"``).
     damper : str or None
         For a stiffness: the field of the damper acting beside it, so that B is C
         with the dampers in place of the springs (the paper, end of section 2);
         None when nothing damps it (its place in B is 0).
     note, reduced_note : str
         A remark in the symbol list, with unsprung masses and in the reduced model.
+    where : str
+        Where the element acts, added to its source (``"body to beam at y = ±s{index}"``).
+
+    How the paper writes the symbol is not here: :func:`ridecomfort.io.formats.latex_parts`
+    writes every symbol by the one table of names (:data:`ridecomfort.io.formats.NOTATION`).
     """
 
     field: str
     role: str
     kind: str
-    base: str
-    sub: str = ""
     damper: str | None = None
     note: str = ""
     reduced_note: str | None = None
+    where: str = ""
 
 
 def _q(*args: Any, **kw: Any) -> Quantity:
     return Quantity(*args, **kw)
 
 
-#: The quantities of each kind of record of the parameter table, in the order shown.
+_BEAM = "body to beam at y = ±s{index}"
+_ROAD = "beam to road at y = ±b{index}"
+
+#: The quantities of each kind of record of the parameter table, in the order shown.  An
+#: axle is an ``"axle"`` (independent wheels) or a ``"solid"`` axle (a beam); its anti-roll
+#: bar is an element of its own, ``"bar"`` (issue 14).
 QUANTITIES: dict[str, tuple[Quantity, ...]] = {
     "body": (
-        _q("M", "mass", INERTIA, "M"),
-        _q("Ix", "roll inertia", INERTIA, "I", "x"),
-        _q("Iy", "pitch inertia", INERTIA, "I", "y"),
+        _q("M", "mass", INERTIA),
+        _q("Ix", "roll inertia", INERTIA),
+        _q("Iy", "pitch inertia", INERTIA),
     ),
     "axle": (
-        _q("x", "position x = {value}", GEOMETRY, "a", "{index}"),
-        _q("b", "half track", GEOMETRY, "b", "{index}"),
-        _q("c", "suspension spring", STIFFNESS, "c", "{index}", damper="k", note="wheel rate",
+        _q("x", "position x = {value}", GEOMETRY),
+        _q("b", "half track", GEOMETRY),
+        _q("c", "suspension spring", STIFFNESS, damper="k", note="wheel rate",
            reduced_note="c_Σ of eq. (1): wheel rate in series with the tire"),
-        _q("k", "damper", DAMPING, "k", "{index}"),
-        _q("cg", "tire", STIFFNESS, "c", "g{index}", damper="kg"),
-        _q("kg", "tire damping", DAMPING, "k", "g{index}"),
-        _q("mu", "unsprung mass", INERTIA, "m", "u{index}"),
-        # beyond the paper (issue 14): read when the parameter table has these fields
-        _q("ks", "anti-roll bar", STIFFNESS, "k", "s{index}",
-           note="its rate at the wheels, N m/rad"),
-        _q("s", "spring half track of the solid axle", GEOMETRY, "s", "{index}"),
-        _q("mb", "solid axle's beam mass", INERTIA, "m", "b{index}"),
-        _q("Ib", "solid axle's beam roll inertia", INERTIA, "I", "b{index}"),
+        _q("k", "damper", DAMPING),
+        _q("cg", "tire", STIFFNESS, damper="kg"),
+        _q("kg", "tire damping", DAMPING),
+        _q("mu", "unsprung mass", INERTIA),
+    ),
+    "solid": (       # a beam axle (issue 14): bounce and roll of the beam, springs at ±s
+        _q("x", "position x = {value}", GEOMETRY),
+        _q("b", "half track of the tires", GEOMETRY),
+        _q("s", "half track of the springs", GEOMETRY),
+        _q("c", "suspension spring", STIFFNESS, damper="k", note="wheel rate", where=_BEAM),
+        _q("k", "damper", DAMPING, where=_BEAM),
+        _q("cg", "tire", STIFFNESS, damper="kg", where=_ROAD),
+        _q("kg", "tire damping", DAMPING, where=_ROAD),
+        _q("mb", "beam mass", INERTIA, note="the beam with its wheels"),
+        _q("Ib", "beam roll inertia", INERTIA),
+    ),
+    "bar": (         # an anti-roll bar (issue 14): no coordinate, no damper
+        _q("ks", "rate", STIFFNESS, note="at the wheels, N m/rad"),
     ),
     "mass": (
-        _q("m", "mass", INERTIA, "m", "{index}"),
-        _q("Ixa", "roll inertia", INERTIA, "I", "xa{index}"),
-        _q("Iya", "pitch inertia", INERTIA, "I", "ya{index}"),
-        _q("eX", "position eX", GEOMETRY, "e", "X{index}"),
-        _q("eY", "position eY", GEOMETRY, "e", "Y{index}"),
-        _q("cc", "spring", STIFFNESS, "cc", "{index}", damper="bc"),
-        _q("bc", "damper", DAMPING, "bc", "{index}"),
+        _q("m", "mass", INERTIA),
+        _q("Ixa", "roll inertia", INERTIA),
+        _q("Iya", "pitch inertia", INERTIA),
+        _q("eX", "position eX", GEOMETRY),
+        _q("eY", "position eY", GEOMETRY),
+        _q("cc", "spring", STIFFNESS, damper="bc"),
+        _q("bc", "damper", DAMPING),
     ),
     "gravity": (
-        _q("g", "gravity", GEOMETRY, "g"),            # in the load vector F only
+        _q("g", "gravity", GEOMETRY),            # in the load vector F only
     ),
     "mount": (
-        _q("dx", "offset dx", GEOMETRY, "dx", "{index}"),
-        _q("dy", "offset dy", GEOMETRY, "dy", "{index}"),
-        _q("cc", "spring", STIFFNESS, "cc", "{index}", damper="bc"),
-        _q("bc", "damper", DAMPING, "bc", "{index}"),
+        _q("dx", "offset dx", GEOMETRY),
+        _q("dy", "offset dy", GEOMETRY),
+        _q("cc", "spring", STIFFNESS, damper="bc"),
+        _q("bc", "damper", DAMPING),
     ),
 }
+
+#: Where a bar acts, by the kind of its axle: the twist it resists (CONTRACT.md section 5).
+_BAR_WHERE = {"independent": "body roll against the difference of its wheels' travels over "
+                              "2b{index}",
+              "solid": "body roll against the beam's roll"}
+
+#: The geometry an element attaches to, owned by another element: ``kind -> (owner kind,
+#: fields)``.  A bar has no geometry of its own: its lever arm is its axle's track (the
+#: travels' difference over 2 b_j), so b_j is one of the bar's own symbols.  A carried
+#: mass needs nothing of its carrier: its position is measured from the carrier's CG, and
+#: the carrier's coordinates are its CG's motion.
+ATTACHED: dict[str, tuple[str, tuple[str, ...]]] = {"bar": ("axle", ("b",))}
 
 
 @dataclass(frozen=True)
@@ -144,6 +171,16 @@ class SymbolName:
     def __str__(self) -> str:
         return self.latex
 
+    @classmethod
+    def of(cls, symbol: Any) -> SymbolName | None:
+        """The name of `symbol` by :func:`ridecomfort.io.formats.latex_parts` (None: unknown).
+
+        >>> SymbolName.of("ks2").latex, SymbolName.of("mb1").latex
+        ('k_{s2}', 'm_{b1}')
+        """
+        parts = latex_parts(symbol)
+        return None if parts is None else cls(*parts)
+
 
 @dataclass(frozen=True)
 class SymbolRole:
@@ -153,8 +190,9 @@ class SymbolRole:
     ----------
     symbol : sympy.Symbol
     element : str
-        ``"body"``, ``"axle 3"``, ``"added mass 1 (driver seat)"``,
-        ``"mount 2 of added mass 2 (power unit)"``.
+        ``"body"``, ``"axle 3"``, ``"solid axle 2"``, ``"the anti-roll bar of axle 1"``,
+        ``"added mass 1 (driver seat)"``, ``"mount 2 of added mass 2 (power unit)"``,
+        ``"added mass 2 (driver seat) on added mass 1 (cab)"``.
     role : str
         ``"suspension spring"``, ``"tire"``, ``"spring"``, ``"position eY"``, ...
     kind : {"stiffness", "damping", "inertia", "geometry"}
@@ -164,12 +202,15 @@ class SymbolRole:
         The field of the parameter table it stands in (``"cg"``).
     owner : tuple
         The element it belongs to, as a step of the induction adds it:
-        ``("body", 0)``, ``("axle", number)``, ``("mass", i)`` (a mount's symbols
-        belong to its mass).
+        ``("body", 0)``, ``("axle", number)``, ``("bar", number)`` (the bar of that
+        axle), ``("mass", i)`` (a mount's symbols belong to its mass).
     name : SymbolName or None
         How the paper writes it.
     damper : sympy expression or None
         For a stiffness, the damper acting beside it (0 when there is none).
+    where : str
+        Where the element acts, when its kind does not say it (a solid axle's spring:
+        ``"body to beam at y = ±s2"``).
     """
 
     symbol: Any
@@ -181,26 +222,34 @@ class SymbolRole:
     owner: tuple = ()
     name: SymbolName | None = None
     damper: Any = None
+    where: str = ""
 
     @property
     def source(self) -> str:
-        """``"spring cc1 of added mass 1 (driver seat)"``."""
-        return f"{self.role} {self.symbol} of {self.element}"
+        """``"spring cc1 of added mass 1 (driver seat)"``; with `where` in parentheses."""
+        return f"{self.role} {self.symbol} of {self.element}" + (
+            f" ({self.where})" if self.where else "")
 
 
-def _records(P: Any, vehicle: Vehicle) -> Iterator[tuple[str, Any, str, tuple, str]]:
-    """(kind, record, element, owner, index) of each record of the parameter table, in order."""
-    yield "body", P, "body", ("body", 0), ""
+def _records(P: Any, vehicle: Vehicle) -> Iterator[tuple[str, Any, str, tuple, str, str]]:
+    """(kind, record, element, owner, index, where) of each record of the parameter table."""
+    yield "body", P, "body", ("body", 0), "", ""
     for a, ax in zip(P.axles, vehicle.axles, strict=True):
-        yield "axle", a, f"axle {ax.number}", ("axle", ax.number), str(ax.number)
-    for i, (a, am) in enumerate(zip(P.added, vehicle.added_masses, strict=True), start=1):
-        element = f"added mass {i} ({am.name})"
-        if getattr(am, "on", None) is not None:     # carried by another added mass (issue 14)
-            element += f" on {am.on}"
-        yield "mass", a, element, ("mass", i), str(i)
+        j = str(ax.number)
+        solid = a.kind == "solid"
+        yield ("solid" if solid else "axle"), a, f"{'solid ' * solid}axle {j}", \
+            ("axle", ax.number), j, ""
+        if a.bar:
+            yield "bar", a, f"the anti-roll bar of axle {j}", ("bar", ax.number), j, \
+                _BAR_WHERE[a.kind]
+    labels = [f"added mass {i} ({am.name})" for i, am in
+              enumerate(vehicle.added_masses, start=1)]
+    for i, (a, c) in enumerate(zip(P.added, vehicle.carriers, strict=True), start=1):
+        element = labels[i - 1] + ("" if c is None else f" on {labels[c]}")
+        yield "mass", a, element, ("mass", i), str(i), ""
         for k, mt in enumerate(a.mounts, start=1):
-            yield "mount", mt, f"mount {k} of {element}", ("mass", i), f"{i},{k}"
-    yield "gravity", P, "gravity", ("body", 0), ""
+            yield "mount", mt, f"mount {k} of {element}", ("mass", i), f"{i},{k}", ""
+    yield "gravity", P, "gravity", ("body", 0), "", ""
 
 
 def symbol_table(vehicle: Vehicle) -> dict:
@@ -216,7 +265,8 @@ def symbol_table(vehicle: Vehicle) -> dict:
     Returns
     -------
     dict of sympy.Symbol to SymbolRole
-        In the order body, axles as listed, added masses (each followed by its mounts).
+        In the order body, axles as listed (each followed by its anti-roll bar), added
+        masses (each followed by its mounts).
 
     Examples
     --------
@@ -229,7 +279,7 @@ def symbol_table(vehicle: Vehicle) -> dict:
 
     P = parameters(vehicle, symbolic=True)
     out: dict = {}
-    for kind, record, element, owner, index in _records(P, vehicle):
+    for kind, record, element, owner, index, where in _records(P, vehicle):
         for q in QUANTITIES[kind]:
             value = getattr(record, q.field, None)
             if value is None or value == 0:
@@ -239,11 +289,32 @@ def symbol_table(vehicle: Vehicle) -> dict:
             if q.kind == STIFFNESS:
                 damper = getattr(record, q.damper, 0) if q.damper else 0
                 damper = 0 if damper is None else damper
-            name = SymbolName(q.base, q.sub.format(index=index))
+            place = (where or q.where).format(index=index)
             for s in value.free_symbols:
                 out[s] = SymbolRole(s, element, q.role.format(value=value), q.kind, note,
-                                    q.field, owner, name, damper)
+                                    q.field, owner, SymbolName.of(s), damper, place)
     return out
+
+
+def own_symbols(table: Mapping, owner: tuple) -> frozenset:
+    """An element's own symbols: those the table gives its owner, and what it attaches to.
+
+    The attached geometry is :data:`ATTACHED` (a bar's: its axle's half track).
+
+    Parameters
+    ----------
+    table : dict
+        From :func:`symbol_table`.
+    owner : tuple
+        ``("axle", 3)``, ``("bar", 1)``, ``("mass", 2)``.
+    """
+    own = {s for s, r in table.items() if r.owner == owner}
+    attached = ATTACHED.get(owner[0])
+    if attached is not None:
+        kind, fields = attached
+        own |= {s for s, r in table.items()
+                if r.owner == (kind, owner[1]) and r.quantity in fields}
+    return frozenset(own)
 
 
 def symbol_names(table: Mapping) -> dict:
@@ -257,7 +328,8 @@ def damper_for_spring(table: Mapping) -> dict:
 
 
 #: An owner key in words (the element, without its name).
-OWNER_WORDS = {"body": "the body", "axle": "axle {index}", "mass": "added mass {index}"}
+OWNER_WORDS = {"body": "the body", "axle": "axle {index}", "bar": "the anti-roll bar of axle "
+               "{index}", "mass": "added mass {index}"}
 
 
 def owner_label(owner: tuple) -> str:
@@ -359,8 +431,8 @@ def coordinates(vehicle: Vehicle) -> tuple[Coordinate, ...]:
     if vehicle.unsprung:
         for j, ax in enumerate(vehicle.axles):
             listed = f"axle {ax.number} (listed {_ordinal(j + 1)})"
-            if getattr(ax, "solid", False):    # a beam: its bounce and roll (issue 14)
-                places += [(3, f"{listed}, solid: {_MOTION[d]}", ("x", ax.number, d))
+            if ax.solid:    # a beam: its bounce and roll (issue 14)
+                places += [(3, f"solid {listed}, the beam: {_MOTION[d]}", ("x", ax.number, d))
                            for d in ("z", "roll")]
                 continue
             for w in (w for w in vehicle.wheels if w.axle == j):

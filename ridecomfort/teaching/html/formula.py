@@ -4,7 +4,8 @@ Symbols are written as the paper writes them (``cg1`` -> c<sub>g1</sub>):
 with the names of the vehicle's parameter table when a page has one
 (:class:`~ridecomfort.teaching.elements.SymbolName`, by
 :func:`ridecomfort.teaching.elements.symbol_table`), otherwise as
-:func:`ridecomfort.io.formats.latex_name` writes a bare symbol.  Powers are
+:func:`ridecomfort.io.formats.latex_name` writes a bare symbol; both come from
+the one table of names, :data:`ridecomfort.io.formats.NOTATION`.  Powers are
 superscripts, quotients stacked fractions.  Not MathML: sympy's presentation
 MathML uses elements that browsers implementing MathML Core ignore
 (``mfenced``), and plain HTML reads the same in every browser, prints, copies
@@ -14,10 +15,8 @@ user's file is parsed: the expressions come from the derivations.
 
 from __future__ import annotations
 
-import functools
 import html
 import math
-import re
 from collections.abc import Mapping
 from typing import Any
 
@@ -29,10 +28,6 @@ MINUS = "\u2212"
 TIMES = "\u00d7"
 NNBSP = "\u202f"   # narrow no-break space: between the factors of a product
 _KEEP = 8192      # formulas a writer remembers
-_GREEK = {"\\alpha": "α", "\\beta": "β", "\\gamma": "γ", "\\delta": "δ", "\\kappa": "κ",
-          "\\mu": "μ", "\\phi": "φ", "\\varphi": "φ", "\\theta": "θ", "\\Sigma": "Σ",
-          "\\sigma": "σ", "\\tau": "τ", "\\omega": "ω", "\\lambda": "λ", "\\rho": "ρ",
-          "\\eta": "η", "\\xi": "ξ", "\\psi": "ψ", "\\epsilon": "ε", "\\zeta": "ζ"}
 
 
 def esc(text: Any) -> str:
@@ -40,21 +35,9 @@ def esc(text: Any) -> str:
     return html.escape(str(text), quote=True)
 
 
-@functools.lru_cache(maxsize=4096)
 def _bare_name(symbol: Any) -> SymbolName | None:
     """A symbol that no table names, written as :func:`~ridecomfort.io.formats.latex_name` does."""
-    from ...io.formats import latex_name
-
-    tex = latex_name(symbol)
-    m = re.fullmatch(r"(\\?[A-Za-z]+)_\{([A-Za-z0-9,]*)\}", tex)
-    if m is None or tex == str(symbol):
-        return None
-    base = m[1]
-    if base.startswith("\\"):
-        if base not in _GREEK:
-            return None
-        base = _GREEK[base]
-    return SymbolName(base, m[2])
+    return SymbolName.of(symbol)
 
 
 def _name_html(symbol: Any, name: SymbolName | None) -> str:
