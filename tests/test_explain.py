@@ -287,3 +287,88 @@ def test_a_zero_submatrix_is_an_unknown_name():
         ex.submatrix("c33")
     with pytest.raises(InputError, match=r"^method: expected 'formal' or 'lagrange'"):
         explain(load_example("car"), method="energy")
+
+
+# -- the elements beyond the paper (issue 14) ----------------------------------------------
+
+NEW = ("car-anti-roll", "bus-solid-axle", "truck-cab")
+
+
+def _shares_by_owner(ex) -> dict:
+    """Each element's members, placed in whole matrices: owner -> {"M", "B", "C": Matrix}."""
+    out: dict = {}
+    for s in ex.submatrices:
+        for e in s.entries:
+            for t in e.terms:
+                assert t.rate is not None, (s.name, e.row, e.col, t.value)
+                mats = out.setdefault(t.rate.owner, {m: sp.zeros(ex.n_dof, ex.n_dof)
+                                                     for m in ("M", "B", "C")})
+                i, j = ex.system.dof.index(e.row), ex.system.dof.index(e.col)
+                mats[s.matrix][i, j] += t.value
+                if s.name[1] == s.name[2] and i != j:      # a diagonal block keeps its upper half
+                    mats[s.matrix][j, i] += t.value
+    return out
+
+
+@pytest.mark.parametrize("name", NEW)
+def test_each_element_of_the_new_examples_is_traced_and_the_traces_add_up(name):
+    """Per element (the body, an axle, a solid axle, a bar, an added mass, a carried one), the
+    traced members use only that element's own symbols, and together they are the matrices."""
+    from ridecomfort.teaching.elements import own_symbols
+
+    ex = explain(load_example(name))
+    shares = _shares_by_owner(ex)
+    for mat in ("M", "B", "C"):
+        total = sum((m[mat] for m in shares.values()), sp.zeros(ex.n_dof, ex.n_dof))
+        assert (total - sp.Matrix(ex.system.matrix(mat))).applyfunc(sp.expand).is_zero_matrix
+    for owner, mats in shares.items():
+        used = set().union(*(m.free_symbols for m in mats.values()))
+        assert used <= own_symbols(ex.symbols, owner), (owner, used - own_symbols(ex.symbols,
+                                                                                  owner))
+
+
+def _blocks_of(ex, owner) -> set[str]:
+    return {s.name for s in ex.submatrices for e in s.entries for t in e.terms
+            if t.rate.owner == owner}
+
+
+def test_the_bar_of_each_axle_is_traced_to_its_bar():
+    ex = explain(load_example("car-anti-roll"))
+    for j in (1, 2):
+        assert _blocks_of(ex, ("bar", j)) == {"c22", "c23", "c32", "c33"}
+    c33 = ex.submatrix("c33")
+    [couple] = [e for e in c33.entries if (e.row, e.col) == ("w1L.z", "w1R.z")]
+    [term] = couple.terms
+    assert term.source == ("rate ks1 of the anti-roll bar of axle 1 (body roll against its "
+                           "wheels' travels over 2b1)")
+    assert sp.expand(term.value + S("ks1") / (4 * S("b1") ** 2)) == 0
+
+
+def test_the_beam_of_a_solid_axle_is_traced_to_its_springs_and_tires():
+    ex = explain(load_example("bus-solid-axle"))
+    assert _blocks_of(ex, ("axle", 2)) == {"m33", "b22", "b23", "b32", "b33", "c22", "c23",
+                                           "c32", "c33"}
+    roll = [e for e in ex.submatrix("c33").entries if (e.row, e.col) ==
+            ("axle2.roll", "axle2.roll")][0]
+    sources = {str(t.value): t.source for t in roll.terms}
+    assert sources == {
+        "2*c2*s2**2": "suspension spring c2 of solid axle 2 (body to beam at y = ±s2)",
+        "2*b2**2*cg2": "tire cg2 of solid axle 2 (beam to road at y = ±b2)",
+        "ks2": "rate ks2 of the anti-roll bar of axle 2 (body roll against the beam's roll)"}
+    m33 = {t.source for e in ex.submatrix("m33").entries for t in e.terms}
+    assert {"beam mass mb2 of solid axle 2", "beam roll inertia Ib2 of solid axle 2"} <= m33
+
+
+def test_the_seat_carried_by_the_cab_is_traced_to_the_seat():
+    ex = explain(load_example("truck-cab"))
+    seat = ("mass", 2)
+    assert _blocks_of(ex, seat) == {"m11", "b11", "c11"}          # no [c12]: not on the body
+    c11 = ex.submatrix("c11")
+    join = [e for e in c11.entries if (e.row, e.col) == ("a1.z", "a2.z")][0]
+    assert [t.source for t in join.terms] == [
+        "spring cc2 of added mass 2 (driver seat) on added mass 1 (cab)"]
+    assert all(e.row != "a2.z" for e in ex.submatrix("c12").entries)
+    layout = " ".join(" ".join(ex.layout_lines()).split())
+    assert "carried by added mass 1 (cab)" in layout
+    assert "anti-roll bars on axles 1, 2" in layout and "solid axle 2 (listed 2nd)" in layout
+    assert max(len(line) for line in ex.to_text().splitlines()) <= 100

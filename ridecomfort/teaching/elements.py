@@ -144,8 +144,7 @@ QUANTITIES: dict[str, tuple[Quantity, ...]] = {
 }
 
 #: Where a bar acts, by the kind of its axle: the twist it resists (CONTRACT.md section 5).
-_BAR_WHERE = {"independent": "body roll against the difference of its wheels' travels over "
-                              "2b{index}",
+_BAR_WHERE = {"independent": "body roll against its wheels' travels over 2b{index}",
               "solid": "body roll against the beam's roll"}
 
 #: The geometry an element attaches to, owned by another element: ``kind -> (owner kind,

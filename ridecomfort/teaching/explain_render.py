@@ -57,6 +57,9 @@ def layout_lines(ex: Explanation) -> list[str]:
     for (_, i), names in _rows_of(ex, 1).items():
         am = v.added_masses[i - 1]
         what = "one spring" if am.kind == "one_point" else f"{len(am.mounts)} mounts"
+        c = v.carriers[i - 1]
+        if c is not None:      # a mass on a mass (issue 14)
+            what += f", carried by added mass {c + 1} ({v.added_masses[c].name})"
         size = len(names)
         rows.append((", ".join(names),
                      f"added mass {i} ({am.name}) on {what}: {size} row{'s' * (size > 1)}"))
@@ -70,19 +73,30 @@ def layout_lines(ex: Explanation) -> list[str]:
     lines.append("      " + ", ".join(c.name for c in ex.coordinates if c.block == 2))
     if ex.m:
         per = 2 if v.spatial else 1
+        solid = any(a.solid for a in v.axles)
         lines.append(f"  m = {ex.m}  wheel DOF (unsprung masses): {per} per axle, axles "
                      "as listed" + (", left (y = +b) then right" if v.spatial else ""))
+        if solid:
+            lines.append("         a solid axle has its beam's bounce and roll instead")
         listed = {ax.number: j for j, ax in enumerate(v.axles)}
         rows = []
         for (_, number), names in _rows_of(ex, 3).items():
             j = listed[number]
             where = "ahead of" if v.axles[j].x >= 0 else "behind"
+            kind = "solid axle" if v.axles[j].solid else "axle"
             rows.append((", ".join(names),
-                         f"axle {number} (listed {_ordinal(j + 1)}), {where} the CG"))
+                         f"{kind} {number} (listed {_ordinal(j + 1)}), {where} the CG"))
         lines += _columns(rows, "      ")
     else:
         lines.append("  m = 0  wheel DOF: reduced model (unsprung = false), springs in "
                      "series with the tires (eq. 1)")
+    bars = [a.number for a in v.axles if a.anti_roll and v.spatial]
+    if bars:               # issue 14: elements without coordinates of their own
+        lines += _wrap_items("  ", [f"anti-roll bar{'s' * (len(bars) > 1)} on axle"
+                                    f"{'s' * (len(bars) > 1)} {', '.join(map(str, bars))}:",
+                                    "no coordinates of their own; each resists the body's roll",
+                                    "against its axle's wheels (a solid axle: its beam)"],
+                             " ", "", "      ")
     lines.append(f"  C [n+p+m, n+p+m] = [{ex.n_dof}, {ex.n_dof}]")
     return lines
 
@@ -315,6 +329,10 @@ def _wrap_items(head: str, items: list[str], sep: str, indent: str, sub: str) ->
     too long for a line of its own)."""
     lines: list[str] = []
     line = indent + head
+    if len(line) > _WIDTH:      # a head too long for one line goes on under itself
+        *lines, line = textwrap.wrap(line, _WIDTH, subsequent_indent=sub,
+                                     break_on_hyphens=False, break_long_words=False)
+        line += " "
     for k, item in enumerate(items):
         piece = item + (sep.rstrip() if k < len(items) - 1 else "")
         if len(line) + len(piece) + 1 <= _WIDTH or not line.strip():
@@ -333,8 +351,16 @@ def _wrap_items(head: str, items: list[str], sep: str, indent: str, sub: str) ->
 
 
 def _columns(rows: list[tuple[str, str]], indent: str) -> list[str]:
+    """Two columns; a second column too long for the line goes on, under itself."""
     width = max([len(a) for a, _ in rows] + [0])
-    return [f"{indent}{a.ljust(width)}  {b}" for a, b in rows]
+    out = []
+    for a, b in rows:
+        head = f"{indent}{a.ljust(width)}  "
+        out += textwrap.wrap(b, _WIDTH, initial_indent=head,
+                             subsequent_indent=" " * min(len(head) + 2, _WIDTH // 2),
+                             break_on_hyphens=False) if len(head) + len(b) > _WIDTH else \
+            [head + b]
+    return out
 
 
 def _md_names(names: tuple[str, ...]) -> str:
