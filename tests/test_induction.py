@@ -33,6 +33,10 @@ def statuses(report, claim: str) -> list[str]:
     return [next(c.status for c in s.claims if c.id == claim) for s in report.steps]
 
 
+def claim(step, cid: str):
+    return next(c for c in step.claims if c.id == cid)
+
+
 def expanded_equal(a, b) -> bool:
     return (sp.Matrix(a) - sp.Matrix(b)).applyfunc(sp.expand).is_zero_matrix
 
@@ -190,7 +194,7 @@ def test_plane_model_has_p_2():
     r = walk(axles=(2, 3), added=(0, 1), model="plane", unsprung="yes")
     assert r.ok
     assert statuses(r, "c22_3x3") == ["COND"] * 3
-    assert "p = 2" in r.steps[0].claims[1].evidence
+    assert "p = 2" in claim(r.steps[0], "c22_3x3").evidence
     assert statuses(r, "increment") == ["N/A", "PASS", "PASS"]
 
 
@@ -258,7 +262,7 @@ def test_unchanged_claim_fails_when_an_axle_touches_c12(monkeypatch):
                         _planted(ridecomfort.derive.energy.derive_system, touch))
     r = walk()
     assert statuses(r, "unchanged")[4] == "FAIL"
-    assert "[c12] changed by [a1.z, body.z]" in r.steps[4].claims[7].evidence
+    assert "[c12] changed by [a1.z, body.z]" in claim(r.steps[4], "unchanged").evidence
 
 
 def _symmetric(mats, system, a, b, value, name="C"):

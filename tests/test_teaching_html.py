@@ -13,8 +13,10 @@ puts them, the step selector driven by real key and mouse events, and
 
 The pages the tutorial links and the README's screenshot are made here too:
 ``python tests/test_teaching_html.py --update`` writes ``docs/induction.html``,
-``docs/paper-4-wheel.html`` and ``docs/teaching-induction.png`` (the
-screenshot carries the SHA-256 of the page it shows in a PNG text chunk);
+``docs/induction-beyond.html`` (the elements beyond the paper, issue 14),
+``docs/paper-4-wheel.html``, ``docs/truck-cab.html`` and
+``docs/teaching-induction.png`` (the screenshot carries the SHA-256 of the
+page it shows in a PNG text chunk);
 :func:`test_docs_pages_are_current` and :func:`test_readme_screenshot_is_current`
 fail when the program's pages have changed since (no browser needed for these).
 """
@@ -53,7 +55,12 @@ from ridecomfort.teaching.induction import walk
 ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 SCREENSHOT = DOCS / "teaching-induction.png"
-EXPLAINED = "paper-4-wheel"      # the example whose explain page docs/ keeps
+EXPLAINED = ("paper-4-wheel", "truck-cab")      # the examples whose explain pages docs/ keeps
+#: The walk of docs/induction-beyond.html: a cab, then beyond the paper a solid axle, two
+#: anti-roll bars and a seat on the cab, one step each (``ridecomfort induction --kind
+#: multi_point --axles 2 --added 0..1 --unsprung yes --solid 2 --bars 1,2 --carried 1``).
+BEYOND = {"kind": "multi_point", "axles": (2, 2), "added": (0, 1), "unsprung": "yes",
+          "solid": (2,), "bars": (1, 2), "carried": (1,)}
 UPDATE = "docs/ is stale: run 'python tests/test_teaching_html.py --update'"
 SCREENSHOT_KEY = "ridecomfort-page-sha256"
 CHROMIUM = shutil.which("chromium")
@@ -359,7 +366,10 @@ def check_induction_page(report, text: str) -> Page:
         listed = "".join(u.text for u in changes)
         for ch in s.changes:
             assert f"{ch.matrix}[{ch.row}, {ch.col}]" in listed
-            assert plain(formula_html(ch.old if ch.kind == "loses" else ch.delta)) in listed
+            gone = ch.kind in ("loses", "removed")
+            assert plain(formula_html(ch.old if gone else ch.delta)) in listed
+        for d in s.removed_dof:
+            assert d in section.text and d not in system.dof
         for c in s.claims:
             row = page.by_id[f"s{s.index}-claim-{re.sub(r'[^A-Za-z0-9_-]+', '-', c.id)}"]
             assert c.status in row.text and c.id in row.text
@@ -408,6 +418,43 @@ def test_induction_page_default_walk(default_walk, default_page):
     assert "e-gains" in cells[z, z].classes and cells[z, z].text == "+"
     assert "e-member" in cells[0, 0].classes and cells[0, 0].text == "•"
     assert "suspension spring c4 of axle 4" in page.by_id[f"s6-C-{w}-{z}"].text
+
+
+@pytest.fixture(scope="module")
+def beyond_walk():
+    return walk(**BEYOND)
+
+
+@pytest.fixture(scope="module")
+def beyond_page(beyond_walk):
+    return induction_page(beyond_walk)
+
+
+def test_induction_page_beyond_the_paper(beyond_walk, beyond_page):
+    """The steps that turn an axle solid, add the bars and put a seat on the cab are on the page:
+    what each adds to which block, the members it removes, the claims that become COND."""
+    page = check_induction_page(beyond_walk, beyond_page)
+    assert [s.attrs["id"] for s in page.find("section", "step")] == [
+        f"step-{k}" for k in range(1, 7)]
+    # step 3: axle 2 becomes a beam; its rows are new, the wheels' members are listed as removed
+    assert block_state(page, 3, "C", "c33") == "grows"
+    assert block_state(page, 3, "C", "c22") == "gains"
+    s3 = page.by_id["step-3"]
+    assert "Removed coordinates: w2L.z, w2R.z" in s3.text
+    assert "C[w2L.z, w2L.z] removed (was" in s3.text and "removed with its coordinate" in s3.text
+    # step 4: the bar of axle 1 couples its wheels in [c33]; the claim is COND
+    assert block_state(page, 4, "C", "c33") == "gains"
+    assert block_state(page, 4, "M", "m33") == "member"
+    row = page.by_id["s4-claim-c33_diagonal"]
+    assert page.find("span", "st-cond", within=row) and "without anti-roll bars" in row.text
+    s4 = beyond_walk.steps[3]
+    wl, wr = s4.derived.dof.index("w1L.z"), s4.derived.dof.index("w1R.z")
+    assert "rate ks1 of the anti-roll bar of axle 1" in page.by_id[f"s4-C-{wl}-{wr}"].text
+    # step 6: the seat on the cab joins the cab's rows in [c11], nothing in [c12]
+    assert block_state(page, 6, "C", "c11") == "grows"
+    assert block_state(page, 6, "C", "c12") == "member"
+    for cid in ("c11_blocks", "c12_rows"):
+        assert page.find("span", "st-cond", within=page.by_id[f"s6-claim-{cid}"])
 
 
 @pytest.mark.parametrize("options", [
@@ -644,13 +691,16 @@ def page_digest(text: str) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def test_docs_pages_are_current(default_page):
+def test_docs_pages_are_current(default_page, beyond_page, explained):
     """The pages the tutorial links are those the program makes now."""
     assert (DOCS / "induction.html").read_text(encoding="utf-8") == default_page, UPDATE
-    ex = explain(load_example(EXPLAINED))
-    assert (DOCS / f"{EXPLAINED}.html").read_text(encoding="utf-8") == explain_page(ex), UPDATE
+    assert (DOCS / "induction-beyond.html").read_text(encoding="utf-8") == beyond_page, UPDATE
     tutorial = (DOCS / "tutorial.md").read_text(encoding="utf-8")
-    assert "](induction.html)" in tutorial and f"]({EXPLAINED}.html)" in tutorial
+    assert "](induction.html)" in tutorial and "](induction-beyond.html)" in tutorial
+    for name in EXPLAINED:
+        page = explain_page(explained[name])
+        assert (DOCS / f"{name}.html").read_text(encoding="utf-8") == page, UPDATE
+        assert f"]({name}.html)" in tutorial
 
 
 def test_readme_screenshot_is_current(default_page):
@@ -786,11 +836,14 @@ def browser():
 
 
 @pytest.fixture(scope="module")
-def pages(tmp_path_factory, default_page, explained):
+def pages(tmp_path_factory, default_page, beyond_page, explained):
     folder = tmp_path_factory.mktemp("pages")
-    out = {"induction": folder / "induction.html", "truck": folder / "truck.html"}
+    out = {"induction": folder / "induction.html", "truck": folder / "truck.html",
+           "beyond": folder / "induction-beyond.html", "cab": folder / "truck-cab.html"}
     out["induction"].write_text(default_page, encoding="utf-8")
     out["truck"].write_text(explain_page(explained["truck-8-wheel"]), encoding="utf-8")
+    out["beyond"].write_text(beyond_page, encoding="utf-8")
+    out["cab"].write_text(explain_page(explained["truck-cab"]), encoding="utf-8")
     return out
 
 
@@ -950,6 +1003,22 @@ def test_explain_page_in_the_browser(browser, pages, explained):
     assert b.js("document.getElementById('inspector').hidden") is False
 
 
+def test_pages_beyond_the_paper_in_the_browser(browser, pages):
+    """The walk with the new elements and the cab's explain page open offline, without errors;
+    the bar's step is selected and its [c33] drawn as gaining members."""
+    b = browser
+    url = pages["beyond"].as_uri()
+    b.open(url + "#step=4")
+    assert all(u.startswith("file:") for u in requests(b)) and not errors(b)
+    assert b.js("document.querySelector('a.tab[aria-selected=true]').id") == "tab-4"
+    b.js("document.getElementById('s4-C').scrollIntoView()")
+    img = pixels(b.screenshot())
+    assert share_of(img, rect(b, "#s4-C .blk[data-block=c33]"), GROW_BG) > 0.05
+    b.open(pages["cab"].as_uri())
+    assert all(u.startswith("file:") for u in requests(b)) and not errors(b)
+    assert b.js("document.querySelectorAll('#x-C .c.e-agree').length") == 11 ** 2
+
+
 def test_dump_dom_after_a_fragment(pages, tmp_path):
     """``--dump-dom`` of ``#step=3``: the script selected step 3 on load."""
     require_browser()
@@ -990,10 +1059,13 @@ def test_pages_without_the_script(browser, pages):
 
 
 def update_docs() -> list[Path]:
-    """Write docs/induction.html, docs/paper-4-wheel.html and, with chromium, the screenshot."""
+    """Write the docs/ pages (the induction walks, the explained examples) and, with chromium,
+    the screenshot."""
     text = induction_page(walk())
     pages = {DOCS / "induction.html": text,
-             DOCS / f"{EXPLAINED}.html": explain_page(explain(load_example(EXPLAINED)))}
+             DOCS / "induction-beyond.html": induction_page(walk(**BEYOND))}
+    pages |= {DOCS / f"{name}.html": explain_page(explain(load_example(name)))
+              for name in EXPLAINED}
     for path, page in pages.items():
         path.write_text(page, encoding="utf-8")
     if CHROMIUM is None:

@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import re
+from collections.abc import Callable
 
+from ..exceptions import InputError
 from .common import add_format_argument, formatter
 from .explain import emit
 from .ranges import range_type
@@ -17,10 +20,18 @@ examples:
   ridecomfort induction --model plane                # p = 2: [c22] is 2 x 2
   ridecomfort induction --unsprung yes --format json
   ridecomfort induction --format html -o induction.html   # a page for the lecture
+  ridecomfort induction --axles 2 --added 0 --bars 1      # an anti-roll bar: [c33] COND
+  ridecomfort induction --axles 2 --added 0 --solid 2     # axle 2 becomes a beam
+  ridecomfort induction --kind multi_point --added 1 --carried 1   # a seat on a cab
 
 The route: added masses first (at the smallest axle count), then, with
 --unsprung both, the unsprung masses, then one axle at a time; axles are
-listed in the paper's order 1, 3, 2, 4.
+listed in the paper's order 1, 3, 2, 4. Beyond the paper, after its route,
+one step each: --solid turns the axles with these numbers solid (a beam with
+bounce and roll replaces the two wheels), --bars gives these axles an
+anti-roll bar, --carried puts a one-point seat on the added mass of each
+index (with --kind multi_point a seat on a cab; a later index may name an
+earlier carried seat). Each is a comma list: --bars 1,2.
 
 --format html writes one self-contained page (no network needed to view it):
 a step selector, the block grids of C, M, B (and Kh, Bh) to scale with the
@@ -58,6 +69,15 @@ def register(sub) -> None:
                    "before the axles, the paper's route through eqs. 5, 6, 7-9")
     p.add_argument("--model", choices=("spatial", "plane"), default="spatial",
                    help="spatial (bounce, roll, pitch; default) or plane (bounce, pitch)")
+    p.add_argument("--solid", type=numbers_type("--solid"), default=(), metavar="J[,J...]",
+                   help="beyond the paper: turn these axles (by number) solid, one step each "
+                   "(spatial model with unsprung masses)")
+    p.add_argument("--bars", type=numbers_type("--bars"), default=(), metavar="J[,J...]",
+                   help="beyond the paper: an anti-roll bar on these axles (by number), one "
+                   "step each, after --solid (spatial model)")
+    p.add_argument("--carried", type=numbers_type("--carried"), default=(), metavar="I[,I...]",
+                   help="beyond the paper: a one-point seat carried by the added mass of each "
+                   "index, one step each, last (a seat on a cab with --kind multi_point)")
     p.add_argument("--brief", action="store_true",
                    help="text: per step only which blocks change and the claims that are not "
                    "PASS (COND, FAIL), with the counts")
@@ -67,11 +87,43 @@ def register(sub) -> None:
     p.set_defaults(run=run)
 
 
+_NUMBERS = re.compile(r"\s*\d{1,3}\s*(,\s*\d{1,3}\s*){0,9}")
+
+
+def numbers_type(what: str) -> Callable[[str], tuple[int, ...]]:
+    """An ``argparse`` ``type=`` for a comma list of whole numbers: ``"1,2"`` -> ``(1, 2)``.
+
+    Which numbers are allowed (the walk's axles, its added masses) the library says:
+    :func:`ridecomfort.teaching.induction.walk` refuses the others with their parameter's
+    name, which :func:`run` turns into the option's.
+    """
+    def parse(text: str) -> tuple[int, ...]:
+        if _NUMBERS.fullmatch(text) is None:
+            raise argparse.ArgumentTypeError(f"expected whole numbers separated by commas, "
+                                             f"e.g. 1,2, got {text!r}")
+        return tuple(int(x) for x in text.split(","))
+
+    parse.__name__ = "list of numbers"
+    return parse
+
+
+#: The library's parameter -> the option that gives it.
+_OPTIONS = {"solid": "--solid", "bars": "--bars", "carried": "--carried"}
+
+
 def run(args: argparse.Namespace) -> int:
     from ..teaching.induction import walk
 
-    report = walk(axles=args.axles, added=args.added, kind=args.kind, unsprung=args.unsprung,
-                  model=args.model)
+    try:
+        report = walk(axles=args.axles, added=args.added, kind=args.kind,
+                      unsprung=args.unsprung, model=args.model, solid=args.solid,
+                      bars=args.bars, carried=args.carried)
+    except InputError as exc:     # the library names its parameter, the command line its option
+        name, sep, rest = str(exc).partition(": ")
+        option = _OPTIONS.get(name.split("[")[0])
+        if option is None or not sep:
+            raise
+        raise InputError(f"{option}: {rest}") from None
     if args.format == "html":
         from ..teaching.html import induction_page
 

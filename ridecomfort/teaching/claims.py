@@ -11,20 +11,37 @@ step: :mod:`ridecomfort.teaching.increment`).  A claim is PASS or FAIL with
 its evidence; one that holds only under a condition (a one-point mass, the
 spatial model) is COND with a counter-example where the condition is not
 met, and N/A where there is nothing to check.
+
+The elements beyond the paper (issue 14) make three claims conditional, and
+each COND is given only when every member that breaks the claim is traced
+to the element that is the condition's exception (otherwise FAIL):
+
+- ``c33_diagonal`` holds only without anti-roll bars on independent axles: a
+  bar joins the left and right wheel of its axle (``-ks_j/(4 b_j²)``).  A solid
+  axle keeps [c33] diagonal: its springs and tires sit at ±s_j and ±b_j, so the
+  beam's bounce and roll are not coupled;
+- ``c11_diagonal`` and ``c11_blocks`` hold only for masses on the body: a mass
+  carried by an added mass is joined to its carrier in [c11];
+- ``c12_rows`` (every added mass has its row of [c12]) likewise: a carried
+  mass's rows of [c12] are 0.
+
+:func:`check_vehicle` checks the claims that need no previous step on any
+vehicle (the examples).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from ..exceptions import InputError
 from ..model.system import MATRIX_NAMES, LinearSystem
 from ..model.vehicle import Vehicle
-from .elements import damper_for_spring, owner_label, symbol_table
-from .increment import closed_form_increment, element_symbols
-from .sequence import SQUARE, Addition, coordinate_keys, embed
+from .elements import attribute, coordinates, damper_for_spring, owner_label, symbol_table
+from .increment import closed_form_increment, element_symbols, owners
+from .sequence import SQUARE, Addition, coordinate_keys, embed_matrix, removed_keys
 
-__all__ = ["CLAIMS", "STATUSES", "STATUS_LEGEND", "ClaimResult", "check_step"]
+__all__ = ["CLAIMS", "STATUSES", "STATUS_LEGEND", "ClaimResult", "check_step", "check_vehicle"]
 
 #: The verdicts of a claim, in the order counts are given.
 STATUSES = ("PASS", "FAIL", "COND", "N/A")
@@ -41,6 +58,10 @@ CLAIMS = {
     "c33_diagonal": ("[c33] is square with members only on the main diagonal", "eq. (8)"),
     "c11_diagonal": ("[c11], like [c33], has members only on the main diagonal",
                      "eq. (6), text before eq. (8)"),
+    "c11_blocks": ("[c11] is block-diagonal, one block per added mass: no member joins two "
+                   "added masses", "eq. (6)"),
+    "c12_rows": ("every added mass has non-zero members in its rows of [c12]: its springs join "
+                 "it to the body", "eq. (6)"),
     "unchanged": ("[c11], [c12], [c21] retain their members when axles and unsprung masses "
                   "are added", "text before eq. (7)"),
     "absent_n0": ("[c11], [c12], [c21], [c31], [c13] are absent without added masses",
@@ -150,10 +171,14 @@ class _Checker:
 
     # each returns a ClaimResult -------------------------------------------------
     def claim_sizes(self) -> ClaimResult:
-        r = self.recipe
-        p = 3 if r["model"] == "spatial" else 2
-        n = r["added"] * (1 if r["kind"] == "one_point" else p)
-        m = (2 if r["model"] == "spatial" else 1) * r["axles"] if r["unsprung"] else 0
+        v = self.v
+        p = 3 if v.spatial else 2
+        # the sizes the description's elements ask for (CONTRACT.md section 4)
+        widths = [1 if am.kind == "one_point" else p for am in v.added_masses]
+        n = sum(widths)
+        per = 2 if v.spatial else 1
+        solid = sum(1 for a in v.axles if a.solid)
+        m = (per * (len(v.axles) - solid) + 2 * solid) if v.unsprung else 0
         sizes = {1: n, 2: p, 3: m}
         bad = []
         for i in (1, 2, 3):
@@ -166,11 +191,21 @@ class _Checker:
         if self.d.C.shape != (total, total):
             bad.append(f"C is {self.d.C.shape[0]} x {self.d.C.shape[1]}, expected {total} x "
                        f"{total}")
-        what = f"{r['added']} {r['kind'].replace('_', '-')} mass" + \
-            ("es" if r["added"] > 1 else "") if r["added"] else "no added masses"
-        m_from = f"{r['axles']} axles x {2 if p == 3 else 1} wheels" if r["unsprung"] else \
-            "reduced"
-        ev = f"C is {total} x {total}: n = {n} ({what}), p = {p} ({r['model']}), m = {m} ({m_from})"
+        kinds: dict[str, int] = {}
+        for am in v.added_masses:
+            key = am.kind.replace("_", "-")
+            kinds[key] = kinds.get(key, 0) + 1
+        what = ", ".join(f"{k} {key} mass" + ("es" if k > 1 else "") for key, k in
+                         kinds.items()) or "no added masses"
+        if not v.unsprung:
+            m_from = "reduced"
+        else:
+            free = len(v.axles) - solid
+            m_from = f"{free} axle{'s' * (free != 1)} x {per} wheels" if free else ""
+            if solid:
+                m_from += (", " if m_from else "") + \
+                    f"{solid} solid axle{'s' * (solid != 1)} x 2 (beam bounce, roll)"
+        ev = f"C is {total} x {total}: n = {n} ({what}), p = {p} ({v.model}), m = {m} ({m_from})"
         return ClaimResult("sizes", "FAIL" if bad else "PASS", "; ".join(bad) or ev)
 
     def claim_c22_3x3(self) -> ClaimResult:
@@ -224,21 +259,142 @@ class _Checker:
                                f"members 0; diagonal {diag}{more}", cond)
         return ClaimResult(cid, "FAIL", f"off-diagonal member {bad}", cond)
 
-    def claim_c33_diagonal(self) -> ClaimResult:
-        return self._diagonal("c33_diagonal", "c33", 3)
+    def _off_diagonal(self, name: str, k: int, *, across: bool = False) -> list[tuple]:
+        """(row, col, value, owners of its terms) of the off-diagonal members of block
+        [name] on and above the diagonal; with `across` only those that join two elements
+        (two added masses), by the element keys of the coordinates."""
+        import sympy
 
-    def claim_c11_diagonal(self) -> ClaimResult:
-        cond = "for one-point added masses, as in the paper's examples"
-        res = self._diagonal("c11_diagonal", "c11", 1, cond)
-        multi = [i for i, am in enumerate(self.v.added_masses, 1) if am.kind == "multi_point"]
-        if res.status == "FAIL" and multi:
-            own = "bounce, roll and pitch" if self.v.spatial else "bounce and pitch"
-            return ClaimResult("c11_diagonal", "COND", f"added mass {multi[0]} is multi-point: "
-                               f"its mounts couple its own {own}; counter-example "
-                               + res.evidence.replace("off-diagonal member ", ""), cond)
+        keys = [c.key for c in coordinates(self.v) if c.block == k]
+        rows = _names(self.d, k)
+        a = _block(self.d, name)
+        out = []
+        for i in range(a.shape[0]):
+            for j in range(i + 1, a.shape[1]):
+                v = sympy.expand(a[i, j])
+                if v == 0 or (across and keys[i][:2] == keys[j][:2]):
+                    continue
+                whose = {t.rate.owner if t.rate is not None else None
+                         for t in (attribute(x, self.table) for x in sympy.Add.make_args(v))}
+                out.append((rows[i], rows[j], v, keys[i][:2], keys[j][:2], whose))
+        return out
+
+    @cached_property
+    def table(self) -> dict:
+        return symbol_table(self.v)
+
+    def _mass(self, i: int) -> str:
+        """``"added mass 2 (driver seat)"``."""
+        return f"added mass {i} ({self.v.added_masses[i - 1].name})"
+
+    def _carried_joins(self, found: list[tuple]) -> tuple[bool, str]:
+        """Whether each member of `found` joins a carried mass to its carrier and comes from
+        the carried mass's own springs; the first such member in words."""
+        carriers = self.v.carriers
+        first = ""
+        for row, col, v, ka, kb, whose in found:
+            i, j = ka[1], kb[1]
+            pair = {i, j}
+            carried = next((x for x in pair if carriers[x - 1] is not None
+                            and carriers[x - 1] + 1 in pair - {x}), None)
+            if carried is None or whose != {("mass", carried)}:
+                return False, ""
+            if not first:
+                first = (f"{self._mass(carried)} is carried by "
+                         f"{self._mass(carriers[carried - 1] + 1)}: its spring joins them; "
+                         f"counter-example [{row}, {col}] = {v}")
+        return bool(first), first
+
+    def claim_c33_diagonal(self) -> ClaimResult:
+        cond = "without anti-roll bars on independent axles (a bar joins its axle's wheels)"
+        res = self._diagonal("c33_diagonal", "c33", 3, cond)
+        if res.status != "FAIL":
+            return res
+        found = self._off_diagonal("c33", 3)
+        if found and all(w and all(o is not None and o[0] == "bar" for o in w)
+                         for *_, w in found):
+            row, col, v, _, _, whose = found[0]
+            j = sorted(whose)[0][1]
+            return ClaimResult("c33_diagonal", "COND", f"the anti-roll bar of axle {j} resists "
+                               "the difference of its wheels' travels, so it couples them; "
+                               f"counter-example [{row}, {col}] = {v}", cond)
         return res
 
+    def claim_c11_diagonal(self) -> ClaimResult:
+        cond = "for one-point added masses on the body, as in the paper's examples"
+        res = self._diagonal("c11_diagonal", "c11", 1, cond)
+        if res.status != "FAIL":
+            return res
+        found = self._off_diagonal("c11", 1)
+        within = [f for f in found if f[3] == f[4]]
+        across = [f for f in found if f[3] != f[4]]
+        multi = {i for i, am in enumerate(self.v.added_masses, 1) if am.kind == "multi_point"}
+        carriers = self.v.carriers
+
+        def acting(k: int) -> set:
+            """The elements that may couple mass k's own DOF: its mounts, what it carries."""
+            return {("mass", k)} | {("mass", i) for i, c in enumerate(carriers, 1)
+                                    if c is not None and c + 1 == k}
+
+        own = all(f[3][1] in multi and f[5] <= acting(f[3][1]) for f in within)
+        joins, carried = self._carried_joins(across) if across else (True, "")
+        if not (own and joins):
+            return res
+        parts = []
+        if within:
+            row, col, v, key, _, _ = within[0]
+            what = "bounce, roll and pitch" if self.v.spatial else "bounce and pitch"
+            parts.append(f"added mass {key[1]} is multi-point: its mounts couple its own {what}; "
+                         f"counter-example [{row}, {col}] = {v}")
+        if carried:
+            parts.append(carried)
+        return ClaimResult("c11_diagonal", "COND", "; ".join(parts), cond)
+
+    def claim_c11_blocks(self) -> ClaimResult:
+        cond = "for added masses on the body (none carried by another)"
+        a = _block(self.d, "c11")
+        if self.v.n == 0:
+            return ClaimResult("c11_blocks", "N/A", "no added masses: [c11] is empty")
+        found = self._off_diagonal("c11", 1, across=True)
+        count = len(self.v.added_masses)
+        if not found:
+            return ClaimResult("c11_blocks", "PASS", f"{a.shape[0]} x {a.shape[1]}: " + (
+                f"the members joining two of the {count} added masses are 0" if count > 1 else
+                "one added mass, one block"), cond)
+        joins, carried = self._carried_joins(found)
+        if joins:
+            return ClaimResult("c11_blocks", "COND", carried, cond)
+        row, col, v, *_ = found[0]
+        return ClaimResult("c11_blocks", "FAIL", f"[{row}, {col}] = {v} joins two added "
+                           "masses", cond)
+
+    def claim_c12_rows(self) -> ClaimResult:
+        cond = "for added masses on the body (a carried mass is joined to its carrier instead)"
+        if self.v.n == 0:
+            return ClaimResult("c12_rows", "N/A", "no added masses: [c12] is empty")
+        c12 = _block(self.d, "c12")
+        keys = [c.key for c in coordinates(self.v) if c.block == 1]
+        empty = [i for i in range(1, len(self.v.added_masses) + 1)
+                 if all(c12[r, c] == 0 for r, k in enumerate(keys) if k[1] == i
+                        for c in range(c12.shape[1]))]
+        carriers = self.v.carriers
+        if not empty:
+            return ClaimResult("c12_rows", "PASS", (f"each of the {len(carriers)} added masses has"
+                               if len(carriers) > 1 else "the added mass has")
+                               + " non-zero members in its rows of [c12]", cond)
+        bad = [i for i in empty if carriers[i - 1] is None]
+        if bad:
+            return ClaimResult("c12_rows", "FAIL", f"added mass {bad[0]} is on the body, yet "
+                               "its rows of [c12] are 0", cond)
+        i = empty[0]
+        rows = [n for n, k in zip(_names(self.d, 1), keys, strict=True) if k[1] == i]
+        return ClaimResult("c12_rows", "COND", f"{self._mass(i)} is carried by "
+                           f"{self._mass(carriers[i - 1] + 1)}: its row{'s' * (len(rows) > 1)} "
+                           f"{', '.join(rows)} of [c12] {'are' if len(rows) > 1 else 'is'} 0",
+                           cond)
+
     def claim_unchanged(self) -> ClaimResult:
+        # axles, the unsprung masses and, beyond the paper, bars and solid axles: not a mass
         if self.prev is None or self.element is None or self.element.kind == "mass":
             why = "the base case" if self.prev is None else "this step adds an added mass"
             return ClaimResult("unchanged", "N/A", why)
@@ -311,7 +467,7 @@ class _Checker:
 
         C, Kh = sympy.Matrix(self.d.C), sympy.Matrix(self.d.Kh)
         used = C.free_symbols | Kh.free_symbols
-        subs = {s: d for s, d in damper_for_spring(symbol_table(self.v)).items() if s in used}
+        subs = {s: d for s, d in damper_for_spring(self.table).items() if s in used}
         bad = _first_nonzero(C.xreplace(subs) - sympy.Matrix(self.d.B), self.d.dof, self.d.dof)
         bad_h = _first_nonzero(Kh.xreplace(subs) - sympy.Matrix(self.d.Bh), self.d.dof,
                                self.d.inputs)
@@ -333,6 +489,9 @@ class _Checker:
                            f"{m.matrix}[{m.row}, {m.col}] formal {m.formal}, derived {m.derived}")
 
     def claim_increment(self) -> ClaimResult:
+        """The step's increment is the new element's closed form (a solid axle's step: the
+        beam's closed form minus that of the wheels it replaces), in its own symbols alone;
+        the rest of the matrices is the previous step's, for the derived and the assembled."""
         import sympy
 
         if self.prev is None:
@@ -341,20 +500,39 @@ class _Checker:
             return ClaimResult("increment", "N/A", "this step changes the model (new wheel DOF "
                                "for every axle), it adds no single element")
         el = self.element
-        # the block rules' members of the new element, and the symbols it has
-        closed = closed_form_increment(self.v, el.kind, el.index)
-        own = element_symbols(self.v, el.kind, el.index)
+        kind, index = el.owner
         pv, pd, pf = self.prev
+        # the block rules' members of the new element, and the symbols it has
+        closed = closed_form_increment(self.v, kind, index)
+        own = element_symbols(self.v, kind, index)
+        replaced = el.owner in owners(pv)
+        if replaced:             # the element it replaces, in the previous vehicle
+            closed_old = closed_form_increment(pv, kind, index)
+            own_old = element_symbols(pv, kind, index)
         keys_new, keys_old = coordinate_keys(self.v), coordinate_keys(pv)
-        old_d, old_f = embed(pd, keys_old, self.d, keys_new), embed(pf, keys_old, self.f,
-                                                                    keys_new)
+        gone = removed_keys(keys_old, keys_new)
         bad, extra = [], set()
         for name in MATRIX_NAMES:
             cols = self.v.dof if name in SQUARE else self.v.inputs
             extra |= closed[name].free_symbols - own
-            for who, new, old in (("derived", self.d, old_d), ("formal", self.f, old_f)):
-                delta = sympy.Matrix(new.matrix(name)) - old[name]
-                hit = _first_nonzero(delta - closed[name], self.v.dof, cols)
+            if replaced:
+                extra |= closed_old[name].free_symbols - own_old
+            for who, new, old in (("derived", self.d, pd), ("formal", self.f, pf)):
+                rest = sympy.Matrix(old.matrix(name))
+                if replaced:
+                    rest -= closed_old[name]
+                if gone:         # nothing but the replaced element may touch what leaves
+                    at = [keys_old[0].index(k) for k in gone]
+                    hit = _first_nonzero(rest.extract(at, list(range(rest.shape[1]))),
+                                         [old.dof[i] for i in at],
+                                         old.dof if name in SQUARE else old.inputs)
+                    if hit:
+                        bad.append(f"{who} {name} of a removed coordinate outside "
+                                   f"{owner_label(el.owner)}: {hit}")
+                placed = embed_matrix(rest, keys_old, keys_new, new.matrix(name).shape,
+                                      square=name in SQUARE, removed=gone)
+                hit = _first_nonzero(sympy.Matrix(new.matrix(name)) - placed - closed[name],
+                                     self.v.dof, cols)
                 if hit:
                     bad.append(f"{who} Δ{name} - closed form: {hit}")
         if extra:
@@ -363,10 +541,47 @@ class _Checker:
         if bad:
             return ClaimResult("increment", "FAIL", "; ".join(bad))
         used = sorted({str(s) for name in MATRIX_NAMES for s in closed[name].free_symbols})
+        what = f"closed form of {_element_words(el, self.v)}"
+        if replaced:
+            what += " minus that of the independent wheels it replaces"
         return ClaimResult("increment", "PASS", f"ΔM, ΔB, ΔC, ΔKh, ΔBh derived = assembled = "
-                           f"closed form of {owner_label(el.owner)}, in {', '.join(used)} only")
+                           f"{what}, in {', '.join(used)} only")
 
 
+def _element_words(el: Addition, v: Vehicle) -> str:
+    """``"solid axle 2"``, ``"the anti-roll bar of axle 1"``, ``"added mass 3 (on added mass
+    1)"``: the element of a step in words."""
+    if el.kind == "solid":
+        return f"solid axle {el.index}"
+    words = owner_label(el.owner)
+    if el.kind == "mass" and v.carriers[el.index - 1] is not None:
+        words += f" (on added mass {v.carriers[el.index - 1] + 1})"
+    return words
+
+
+def check_vehicle(vehicle: Vehicle) -> tuple[ClaimResult, ...]:
+    """The claims of :data:`CLAIMS` on one vehicle, without a previous step.
+
+    The walk checks them at every step of its generic vehicles; this checks
+    them on any vehicle (an example with the elements beyond the paper), so
+    the claims that need a previous step (``unchanged``, ``increment``) are N/A.
+
+    Examples
+    --------
+    >>> from ridecomfort.examples import load_example
+    >>> [(c.id, c.status) for c in check_vehicle(load_example("car-anti-roll"))
+    ...  if c.status == "COND"]
+    [('c33_diagonal', 'COND')]
+    """
+    from ..derive.assembly import assemble
+    from ..derive.crosscheck import in_paper_symbols
+    from ..derive.energy import derive_system
+    from ..derive.parameters import parameters
+
+    formal = assemble(vehicle, symbolic=True)
+    derived = in_paper_symbols(derive_system(vehicle, symbolic=True),
+                               parameters(vehicle, symbolic=True))
+    return check_step(vehicle, derived, formal, {"index": 1}, None, None)
 
 
 def check_step(vehicle: Vehicle, derived: LinearSystem, formal: LinearSystem, recipe: dict,

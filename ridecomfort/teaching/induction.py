@@ -19,7 +19,11 @@ argument something one can watch and check:
   (:mod:`ridecomfort.teaching.increment`);
 - the paper's structural claims (:data:`CLAIMS`, :mod:`ridecomfort.teaching.claims`),
   each PASS or FAIL with its evidence, checked on the derived matrices; a
-  claim that holds only under a condition is COND with a counter-example.
+  claim that holds only under a condition is COND with a counter-example;
+- beyond the paper (issue 14), after its route, steps of their own that
+  turn an axle solid, add an anti-roll bar, or put a seat on an added mass
+  (a seat on a cab): each shows what the element adds to which block, and
+  the claims it breaks become COND with the condition and the counter-example.
 
 The induction step in general (claim ``increment``): the closed-form
 increment of the new element is the formal side's own block rules applied to
@@ -56,6 +60,7 @@ from .sequence import (
     check_choice,
     check_range,
     coordinate_keys,
+    extras_label,
     generic_vehicle,
     route,
 )
@@ -99,6 +104,10 @@ class Step:
     renamed : tuple of (str, str)
         Old DOF names that now belong to another position (``w2L.z -> w3L.z``).
     claims : tuple of ClaimResult
+    paper : str
+        The paper's equations for this step (``"eq. (5)"``; ``""`` for none).
+    removed_dof : tuple of str
+        Old coordinates this step removes (a solid axle's step: its wheels).
     """
 
     index: int
@@ -113,6 +122,7 @@ class Step:
     renamed: tuple[tuple[str, str], ...]
     claims: tuple[ClaimResult, ...]
     paper: str = ""
+    removed_dof: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -172,8 +182,9 @@ class InductionReport:
 
 
 def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
-         kind: str = "one_point", unsprung: str = "both", model: str = "spatial"
-         ) -> InductionReport:
+         kind: str = "one_point", unsprung: str = "both", model: str = "spatial",
+         solid: tuple[int, ...] = (), bars: tuple[int, ...] = (),
+         carried: tuple[int, ...] = ()) -> InductionReport:
     """Walk the paper's sequence of vehicles and check its claims at every step.
 
     Parameters
@@ -189,6 +200,16 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
         masses before the axles (the paper's route, eqs. 5 -> 6 -> 7-9);
         ``"yes"`` or ``"no"``: one model throughout.
     model : {"spatial", "plane"}, optional
+    solid : tuple of int, optional
+        Beyond the paper: the numbers of the axles to turn solid, one step each
+        after the paper's route (spatial model with unsprung masses).
+    bars : tuple of int, optional
+        The numbers of the axles that get an anti-roll bar, one step each, after
+        the solid axles (spatial model).
+    carried : tuple of int, optional
+        A one-point seat carried by the added mass of each index, one step each,
+        last (``(1,)`` with ``kind="multi_point"``: a seat on a cab; an index may
+        name an earlier carried seat).
 
     Returns
     -------
@@ -205,6 +226,9 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
     >>> report = walk(axles=(2, 2), added=(0, 1), unsprung="no")
     >>> [s.added for s in report.steps], report.ok
     (['', 'added mass 1 (seat 1, one-point)'], True)
+    >>> bar = walk(axles=(2, 2), added=(0, 0), unsprung="yes", bars=(1,))
+    >>> bar.steps[1].added, bar.steps[1].changed_blocks()["C"]
+    ('the anti-roll bar of axle 1', ['[c22] gains', '[c32] gains', '[c33] gains'])
     """
     from ..derive.assembly import assemble
     from ..derive.crosscheck import in_paper_symbols
@@ -217,36 +241,45 @@ def walk(*, axles: tuple[int, int] = (2, 4), added: tuple[int, int] = (0, 2),
     check_choice(model, "model", MODELS)
     check_choice(kind, "kind", KINDS)
     per = 2 if model == "spatial" else 1
+    # the last vehicle has every element: it says whether the model can have them
+    generic_vehicle(hi_a, hi_m, kind=kind, unsprung=unsprung != "no", model=model, solid=solid,
+                    bars=bars, carried=carried)
     settings = {"axles": [lo_a, hi_a], "added": [lo_m, hi_m], "kind": kind,
                 "unsprung": unsprung, "model": model,
                 "wheels": " -> ".join(str(per * k) for k in range(lo_a, hi_a + 1)),
-                "added_range": " -> ".join(str(k) for k in range(lo_m, hi_m + 1))}
+                "added_range": " -> ".join(str(k) for k in range(lo_m, hi_m + 1)),
+                "solid": list(solid), "bars": list(bars), "carried": list(carried)}
     steps: list[Step] = []
     previous = None
-    for index, r in enumerate(route((lo_a, hi_a), (lo_m, hi_m), unsprung), start=1):
+    for index, r in enumerate(route((lo_a, hi_a), (lo_m, hi_m), unsprung, solid=tuple(solid),
+                                    bars=tuple(bars), carried=tuple(carried)), start=1):
         recipe = {**r, "kind": kind, "model": model, "index": index}
         v = generic_vehicle(r["axles"], r["added"], kind=kind, unsprung=r["unsprung"],
-                            model=model)
+                            model=model, solid=r["solid"], bars=r["bars"], carried=r["carried"])
         formal = assemble(v, symbolic=True)
         # the energies' matrices, written in the paper's symbols (c_j = c_Sigma of eq. 1, ...)
         derived = in_paper_symbols(derive_system(v, symbolic=True),
                                    parameters(v, symbolic=True))
         el = r["element"]
-        delta, new_dof, new_inputs, renamed = (), (), (), ()
+        delta, new_dof, new_inputs, renamed, removed = (), (), (), (), ()
         if previous is not None:
-            delta, new_dof, new_inputs, renamed = changes(previous[0], previous[1], v, derived)
+            delta, new_dof, new_inputs, renamed, removed = changes(previous[0], previous[1], v,
+                                                                   derived)
         wheels = per * r["axles"]
         label = (f"{wheels} wheels, {r['added']} {kind.replace('_', '-')} added mass"
                  f"{'es' if r['added'] != 1 else ''}, "
-                 + ("unsprung masses" if r["unsprung"] else "reduced model"))
+                 + ("unsprung masses" if r["unsprung"] else "reduced model")
+                 + extras_label(r["solid"], r["bars"], r["carried"],
+                                [{"name": am.name} for am in v.added_masses]))
         claims = check_step(v, derived, formal, recipe, previous, el)
         steps.append(Step(index, label, _describe(el, v), v, derived, formal, delta, new_dof,
-                          new_inputs, renamed, claims, _paper_reference(recipe)))
+                          new_inputs, renamed, claims, _paper_reference(recipe), removed))
         previous = (v, derived, formal)
     return InductionReport(tuple(steps), settings)
 
 def _paper_reference(r: dict) -> str:
-    if r["model"] != "spatial" or r["kind"] != "one_point":
+    if r["model"] != "spatial" or r["kind"] != "one_point" or r["solid"] or r["bars"] or \
+            r["carried"]:
         return ""
     if r["axles"] == 2 and r["added"] == 0 and not r["unsprung"]:
         return "eq. (5)"
@@ -266,7 +299,15 @@ def _describe_axle(el: Addition, v: Vehicle) -> str:
 
 def _describe_mass(el: Addition, v: Vehicle) -> str:
     am = v.added_masses[el.index - 1]
-    return f"added mass {el.index} ({am.name}, {am.kind.replace('_', '-')})"
+    carrier = v.carriers[el.index - 1]
+    on = "" if carrier is None else \
+        f", carried by added mass {carrier + 1} ({v.added_masses[carrier].name})"
+    return f"added mass {el.index} ({am.name}, {am.kind.replace('_', '-')}{on})"
+
+
+def _describe_solid(el: Addition, v: Vehicle) -> str:
+    return (f"solid axle {el.index}: a beam with bounce and roll replaces its two wheels "
+            "(springs at ±s, tires at ±b)")
 
 
 #: What a step adds, in words, by the kind of its :class:`Addition`.
@@ -275,6 +316,8 @@ _DESCRIBE: dict[str, Callable[[Addition, Vehicle], str]] = {
                               "the wheel rate, no longer c_Σ of eq. 1)",
     "axle": _describe_axle,
     "mass": _describe_mass,
+    "solid": _describe_solid,
+    "bar": lambda el, v: f"the anti-roll bar of axle {el.index}",
 }
 
 

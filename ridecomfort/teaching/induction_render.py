@@ -18,12 +18,14 @@ from ..io.formats import latex_expr, latex_text, matrix_text
 from ..model.system import MATRIX_NAMES
 from .claims import CLAIMS, STATUS_LEGEND, STATUSES
 from .elements import symbol_names, symbol_table
+from .sequence import axle_elements
 
 if TYPE_CHECKING:
     from .increment import Change
     from .induction import InductionReport, Step
 
-__all__ = ["to_dict", "to_json", "text", "brief_text", "title", "step_text", "markdown", "latex"]
+__all__ = ["to_dict", "to_json", "text", "brief_text", "title", "beyond", "step_text", "markdown",
+           "latex"]
 
 _WIDTH = 100
 
@@ -37,7 +39,7 @@ def to_dict(report: InductionReport) -> dict[str, Any]:
             "step": s.index, "label": s.label, "adds": s.added, "paper": s.paper,
             "sizes": {"n": s.vehicle.n, "p": s.vehicle.p, "m": s.vehicle.m},
             "dof": list(s.vehicle.dof), "new_dof": list(s.new_dof),
-            "new_inputs": list(s.new_inputs),
+            "new_inputs": list(s.new_inputs), "removed_dof": list(s.removed_dof),
             "renamed": [list(r) for r in s.renamed],
             "changes": [c.to_dict() for c in s.changes],
             "C": [[str(v) for v in row] for row in s.derived.C.tolist()]
@@ -81,6 +83,8 @@ def brief_text(report: InductionReport) -> str:
                      + (f", the paper's {s.paper}" if s.paper else ""), "", "  ")
         if s.added:
             new = f"; new coordinates {', '.join(s.new_dof)}" if s.new_dof else ""
+            if s.removed_dof:
+                new += f"; removed {', '.join(s.removed_dof)}"
             out += _wrap(f"adds {s.added}{new}", "  ", "    ")
             changed = s.changed_blocks()
             out += _wrap("; ".join(f"Δ{m} {', '.join(changed[m])}" for m in MATRIX_NAMES
@@ -104,7 +108,14 @@ def title(report: InductionReport) -> str:
     return (f"Induction over the paper's sequence: {st.get('wheels', '')} wheels, "
             f"{st.get('added_range', '')} added masses "
             f"({st.get('kind', '').replace('_', '-')}), "
-            f"{st.get('model', '')} model")
+            f"{st.get('model', '')} model" + beyond(st))
+
+
+def beyond(settings: dict) -> str:
+    """``"; beyond the paper: solid axle 2, bars on axles 1, 2, a seat on added mass 1"``."""
+    solid, bars, carried = (tuple(settings.get(k, ())) for k in ("solid", "bars", "carried"))
+    parts = axle_elements(solid, bars) + [f"a seat on added mass {c}" for c in carried]
+    return "; beyond the paper: " + ", ".join(parts) if parts else ""
 
 
 def step_text(report: InductionReport, s: Step, width: int) -> list[str]:
@@ -129,6 +140,9 @@ def step_text(report: InductionReport, s: Step, width: int) -> list[str]:
         lines += _wrap(f"adds {s.added}", "  ", "    ")
         if s.new_dof:
             lines.append(f"  new coordinates: {', '.join(s.new_dof)}")
+        if s.removed_dof:
+            lines.append(f"  removed coordinates: {', '.join(s.removed_dof)} (their members "
+                         "are listed as removed)")
         if s.new_inputs:
             lines.append(f"  new road inputs: {', '.join(s.new_inputs)}")
         if s.renamed:
@@ -168,7 +182,9 @@ def markdown(report: InductionReport) -> str:
                 (f" The paper's {s.paper}." if s.paper else ""), ""]
         if s.added:
             out.append(f"Adds {s.added}" + (f"; new coordinates {_md(s.new_dof)}"
-                                            if s.new_dof else "") + ".")
+                                            if s.new_dof else "")
+                       + (f"; removed coordinates {_md(s.removed_dof)}" if s.removed_dof
+                          else "") + ".")
             out.append("")
             for mat in ("M", "C", "Kh", "B", "Bh"):
                 chs = [c for c in s.changes if c.matrix == mat]
@@ -207,8 +223,9 @@ def latex(report: InductionReport) -> str:
             out.append("\\begin{align*}")
             rows = []
             for c in chs:
-                op = {"new": "=", "gains": "\\mathrel{+}=", "loses": "\\mathrel{-}="}[c.kind]
-                value = c.old if c.kind == "loses" else c.delta
+                op = {"new": "=", "gains": "\\mathrel{+}=", "loses": "\\mathrel{-}=",
+                      "removed": "\\mathrel{-}="}[c.kind]
+                value = c.old if c.kind in ("loses", "removed") else c.delta
                 rows.append(f"{c.matrix}_{{\\texttt{{{latex_text(c.row)}}},"
                             f"\\texttt{{{latex_text(c.col)}}}}} &{op} {latex_expr(value, names)}")
             out.append(" \\\\\n".join(rows))
@@ -237,6 +254,8 @@ def _md_change(c: Change, names: dict) -> str:
         return f"$= {latex_expr(c.delta, names)}$ (new)"
     if c.kind == "loses":
         return f"$= 0$ (was ${latex_expr(c.old, names)}$)"
+    if c.kind == "removed":
+        return f"removed with its coordinate (was ${latex_expr(c.old, names)}$)"
     return f"$\\mathrel{{+}}= {latex_expr(c.delta, names)}$"
 
 

@@ -41,7 +41,8 @@ BLOCK_WHAT = {1: "added masses", 2: "body", 3: "wheels"}
 GLYPH = {"member": "•", "new": "●", "gains": "+", "loses": "○", "agree": "✓",
           "differ": "✗", "zero": ""}
 ENTRY_WORDS = {"member": "member", "new": "new member", "gains": "gains terms",
-                "loses": "becomes 0", "agree": "agrees", "differ": "differs", "zero": "0"}
+                "loses": "becomes 0", "removed": "removed with its coordinate",
+                "agree": "agrees", "differ": "differs", "zero": "0"}
 BLOCK_WORDS = {"new": "new", "grows": "+ members", "gains": "+ terms", "loses": "− members",
                 "member": "", "zero": "zero", "empty": "empty", "agree": "agrees",
                 "differ": "differs"}

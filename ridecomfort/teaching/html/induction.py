@@ -18,6 +18,7 @@ from typing import Any
 
 from ..elements import symbol_table
 from ..elements import terms as traced_terms
+from ..induction_render import beyond
 from .formula import TIMES, Formulas, esc
 from .frame import (
     ENTRY_WORDS,
@@ -79,7 +80,7 @@ def induction_page(report: Any, *, title: str | None = None) -> str:
         f"{st['wheels']} wheels" if st.get("wheels") else "",
         f"{st['added_range']} added masses" + (f" ({kind})" if kind else "")
         if st.get("added_range") else "",
-        f"{st['model']} model" if st.get("model") else "") if x)
+        f"{st['model']} model" if st.get("model") else "") if x) + beyond(st)
     body = ['<a class="skip" href="#steps">Skip to the steps</a>', "<header>",
             f"<h1>{esc(heading)}</h1>",
             f'<p class="lead">The paper\'s sequence of vehicles{": " + esc(what) if what else ""}'
@@ -98,10 +99,10 @@ def induction_page(report: Any, *, title: str | None = None) -> str:
     body += ["</ol>", '<div class="tools"><button type="button" id="all-steps" hidden '
              'aria-pressed="false">Show all steps</button>'
              '<span id="step-status" class="muted" aria-live="polite"></span></div>', "</nav>"]
-    previous = None
+    previous, old_table = None, {}
     for s, table in zip(steps, tables, strict=True):
-        body.append(_step_html(s, previous, len(steps), table, fm))
-        previous = s
+        body.append(_step_html(s, previous, len(steps), table, fm, old_table))
+        previous, old_table = s, table
     body.append(_overview_html(steps))
     body += ['<section id="how"><h2>How to read this page</h2>',
              "<p>Each matrix is drawn entry by entry, to scale: its rows and columns are split "
@@ -179,7 +180,8 @@ def _block_states(step: Any, previous: Any, matrix: str, by_entry: Mapping) -> d
     return out
 
 
-def _step_html(s: Any, previous: Any, total: int, table: Mapping, fm: Formulas) -> str:
+def _step_html(s: Any, previous: Any, total: int, table: Mapping, fm: Formulas,
+               old_table: Mapping) -> str:
     sysn = s.derived
     n, p, m = sizes(sysn)
     pre = f"s{s.index}"
@@ -196,6 +198,11 @@ def _step_html(s: Any, previous: Any, total: int, table: Mapping, fm: Formulas) 
         if s.new_inputs:
             facts.append("New road inputs: " + ", ".join(f"<code>{esc(d)}</code>"
                                                          for d in s.new_inputs) + ".")
+        removed = getattr(s, "removed_dof", ())
+        if removed:
+            facts.append("Removed coordinates: " + ", ".join(f"<code>{esc(d)}</code>"
+                                                             for d in removed)
+                         + " (their members are listed below as removed).")
         if s.renamed:
             facts.append("Listed in the paper's order, so these rows move: " + ", ".join(
                 f"<code>{esc(a)}</code> → <code>{esc(b)}</code>" for a, b in s.renamed) + ".")
@@ -218,7 +225,7 @@ def _step_html(s: Any, previous: Any, total: int, table: Mapping, fm: Formulas) 
     out.append('<div class="grids">' + "".join(grids[k] for k in SQUARE[::-1]) + "</div>")
     out.append('<details class="road"><summary>Road inputs: Kh and Bh</summary>'
                '<div class="grids">' + grids["Kh"] + grids["Bh"] + "</div></details>")
-    out.append(_changes_html(s, table, fm, pre))
+    out.append(_changes_html(s, table, fm, pre, old_table))
     out.append(_claims_html(s, pre))
     out.append(f"<h3>Members at step {s.index}</h3>")
     for mat in MATRICES:
@@ -279,7 +286,7 @@ def _lost_id(pre: str, mat: str, i: int, j: int) -> str:
     return f"{pre}-d{mat}-{i}-{j}"
 
 
-def _changes_html(s: Any, table: Mapping, fm: Formulas, pre: str) -> str:
+def _changes_html(s: Any, table: Mapping, fm: Formulas, pre: str, old_table: Mapping) -> str:
     if not s.added:
         return ""
     out = [f"<h3>What step {s.index} adds</h3>",
@@ -305,6 +312,11 @@ def _changes_html(s: Any, table: Mapping, fm: Formulas, pre: str) -> str:
                     if c.row in sysn.dof and c.col in cols else ""
                 out.append(f'<li{ident}><span class="where">{esc(where)}</span> = 0 '
                            f"(was {fm.math(c.old)}){tag('loses', 'becomes 0')}</li>")
+                continue
+            if c.kind == "removed":     # a coordinate the step removes: not in the grids
+                out.append(f'<li><span class="where">{esc(where)}</span> removed (was '
+                           f"{fm.math(c.old)}){tag('removed', ENTRY_WORDS['removed'])}"
+                           f"{trace_html(traced_terms(c.old, old_table), fm)}</li>")
                 continue
             op = "=" if c.kind == "new" else "+="
             terms = traced_terms(c.delta, table)
