@@ -6,15 +6,24 @@ import argparse
 import sys
 import time
 
-from .common import add_format_argument, add_vehicle_arguments, formatter, load_vehicle, print_json
+from .common import (
+    add_format_argument,
+    add_kinematics_argument,
+    add_vehicle_arguments,
+    formatter,
+    load_vehicle,
+    print_json,
+)
 from .ranges import range_type
 
 EPILOG = """\
 examples:
   ridecomfort check                                  # the built-in 8-wheel truck, numerically
   ridecomfort check --example paper-4-wheel --symbolic
+  ridecomfort check --example car --kinematics exact   # true rotations, linearised
   ridecomfort check car.toml --format json
   ridecomfort check --example paper-4-wheel --against paper-C.json
+  ridecomfort check --against paper:eq5               # the paper's eq. (5), on its vehicle
   ridecomfort check --family 200 --seed 7            # 200 random 4-8 wheel vehicles
 
 exit status: 0 everything agrees, 1 a disagreement, 2 bad input.
@@ -34,7 +43,9 @@ def register(sub) -> None:
     p.add_argument("--against", metavar="MATRICES",
                    help="M, B, C, Kh, Bh to check against the energy derivation of the vehicle: "
                    "a JSON, TOML or LaTeX file (numbers or formulas), an .npz or .mat file, a "
-                   "CSV file of one matrix or a directory of them")
+                   "CSV file of one matrix or a directory of them; or paper:NAME, a matrix the "
+                   "paper prints, shipped with the package (see 'ridecomfort example --list'; "
+                   "without FILE or --example, on the vehicle it is for)")
     p.add_argument("--family", type=_positive_int, metavar="N",
                    help="cross-check N random vehicles (2-4 axles, both models, both added-mass "
                    "kinds, with and without unsprung masses)")
@@ -44,6 +55,7 @@ def register(sub) -> None:
                    "also accepted; default 2..4, i.e. 4 to 8 wheels)")
     p.add_argument("--rtol", type=float, default=None,
                    help="numeric tolerance, scaled per entry by sqrt(d_i d_j) (default 1e-9)")
+    add_kinematics_argument(p)
     add_format_argument(p, ("text", "json"))
     p.set_defaults(run=run)
 
@@ -59,18 +71,21 @@ def _positive_int(text: str) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..derive.crosscheck import DEFAULT_RTOL
+    from ..derive.crosscheck import DEFAULT_RTOL, check_rtol
     from ..exceptions import InputError
+    from ..road.limits import SEED
 
-    rtol = DEFAULT_RTOL if args.rtol is None else args.rtol
-    if not rtol > 0:
-        raise InputError(f"--rtol: must be > 0, got {args.rtol}")
+    try:
+        rtol = DEFAULT_RTOL if args.rtol is None else check_rtol(args.rtol)
+    except InputError as exc:   # the option's name, with the rule of the API
+        raise InputError(f"--{exc}") from None
+    args.seed = SEED.check("--seed", args.seed)
     if args.family is not None:
         if args.file or args.example or args.against is not None:
             raise InputError("--family draws its own vehicles: give no FILE, --example or "
                              "--against with it")
         return _family(args, rtol)
-    vehicle = load_vehicle(args)
+    vehicle = _against_vehicle(args) or load_vehicle(args)
     if args.against is not None:
         from ..derive.crosscheck import check_against
 
@@ -79,7 +94,8 @@ def run(args: argparse.Namespace) -> int:
     else:
         from ..derive.crosscheck import crosscheck
 
-        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol)
+        report = crosscheck(vehicle, symbolic=args.symbolic, rtol=rtol,
+                            kinematics=args.kinematics)
         labels = ("formal", "derived")
     if args.format == "json":
         print_json(report.to_dict())
@@ -88,17 +104,40 @@ def run(args: argparse.Namespace) -> int:
     return 0 if report.agree else 1
 
 
+def _against_vehicle(args: argparse.Namespace):
+    """The vehicle a ``--against paper:NAME`` is for, when neither FILE nor --example is given."""
+    from ..examples import PAPER_PREFIX, load_example, transcription
+
+    if args.against is None or not args.against.startswith(PAPER_PREFIX) or args.file \
+            or args.example:
+        return None
+    return load_example(transcription(args.against).example)
+
+
 def _read_against(path: str, vehicle):
     """The file of ``--against``, read with the vehicle's symbols and sizes.
 
-    Formulas may use only the vehicle's symbols (a typo is bad input, not a
-    disagreement), and the shapes and names are checked against the vehicle's
-    DOF and inputs before any entry is parsed.
+    ``paper:NAME`` is a transcription shipped with the package
+    (:data:`ridecomfort.examples.TRANSCRIPTIONS`).  Formulas may use only the
+    vehicle's symbols (a typo is bad input, not a disagreement), and the shapes
+    and names are checked against the vehicle's DOF and inputs before any
+    entry is parsed.
     """
     from ..derive.parameters import parameters
+    from ..examples import PAPER_PREFIX, transcription, transcription_file
+    from ..exceptions import InputError
     from ..io.matrixfile import read_matrices
 
     names = {s.name for s in parameters(vehicle, symbolic=True).values}
+    if path.startswith(PAPER_PREFIX):
+        shipped = transcription(path)
+        with transcription_file(path) as file:
+            try:
+                return read_matrices(file, allowed_names=names, dof=vehicle.dof,
+                                     inputs=vehicle.inputs)
+            except InputError as exc:
+                raise InputError(f"{path} is for --example {shipped.example}: "
+                                 f"{exc}") from None
     return read_matrices(path, allowed_names=names, dof=vehicle.dof, inputs=vehicle.inputs)
 
 
