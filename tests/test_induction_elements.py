@@ -249,3 +249,22 @@ def test_the_command_line_takes_the_elements(cli):
     code, out, err = cli("induction", "--axles", "2", "--added", "0", "--carried", "1")
     assert code == 2 and err.startswith("ridecomfort: error: --carried: ") and "none" in err
     assert "Traceback" not in err
+
+
+def test_the_readme_table_of_conditional_claims():
+    """The README's table: each claim COND on the example it names, with that counter-example
+    in its evidence and the condition it states."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    start = text.index("| claim | holds only | counter-example")
+    rows = text[start:text.index("\n\n", start)].splitlines()[2:]
+    assert len(rows) == 4
+    for row in rows:
+        cells = row.strip("|").split("|")
+        cid = re.findall(r"`([^`]*)`", cells[0])[0].rstrip(":")
+        example, counter = re.findall(r"`([^`]*)`", cells[2])[:2]
+        [result] = [c for c in check_vehicle(load_example(example)) if c.id == cid]
+        assert result.status == "COND" and counter in result.evidence, (row, result)
+        assert cells[1].strip().split(" (")[0] in result.condition, (row, result.condition)

@@ -11,6 +11,8 @@ with every element, and for whole symbolic matrices of the new examples.
 
 from __future__ import annotations
 
+import re
+
 import pytest
 import sympy as sp
 
@@ -121,3 +123,22 @@ def test_symbolic_matrices_in_latex_read_back(name, method):
             for j, cell in enumerate(row):
                 got = latex_formula(cell.text, allowed_names=allowed)
                 assert sp.expand(got - value[i, j]) == 0, (matrix, i, j, cell.text)
+
+
+def test_the_readme_table_is_the_notation():
+    """The README's table of symbols (Conventions) writes each as NOTATION does, and lists
+    every kind of symbol NOTATION knows."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    start = text.index("| symbol | LaTeX (j, i = 1, k = 2) |")
+    rows = text[start:text.index("\n\n", start)].splitlines()[2:]
+    seen = set()
+    for row in rows:
+        names, tex = (re.findall(r"`([^`]*)`", cell) for cell in row.strip("|").split("|")[:2])
+        assert len(names) == len(tex), row
+        for name, want in zip(names, tex, strict=True):
+            symbol = name.replace("{j}", "1").replace("{i}_{k}", "1_2").replace("{i}", "1")
+            assert latex_name(symbol) == want, (row, symbol)
+            seen.add(symbol.rstrip("0123456789_").rstrip("0123456789"))
+    assert seen == set(NOTATION)

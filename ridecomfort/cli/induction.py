@@ -53,8 +53,9 @@ def register(sub) -> None:
         "structural claims with PASS/FAIL and the evidence, on the matrices derived from the "
         "energies. A claim that holds only under a condition is marked COND with a "
         "counter-example where the condition is not met. The induction step itself: the "
-        "increment from one more axle or added mass equals a closed form in that element's "
-        "symbols alone, for the derived and for the assembled matrices.",
+        "increment from one more axle, added mass or element beyond the paper (--solid, --bars, "
+        "--carried) equals a closed form in that element's own symbols alone, for the derived "
+        "and for the assembled matrices.",
         epilog=EPILOG, formatter_class=formatter())
     p.add_argument("--axles", type=range_type(low=2, high=6, what="--axles"), default=(2, 4),
                    metavar="LO..HI", help="axle counts to walk, 2 to 6: N or LO..HI (LO:HI "

@@ -56,7 +56,8 @@ def to_json(report: InductionReport) -> str:
 
 
 def text(report: InductionReport, *, brief: bool = False) -> str:
-    """The walk as text; `brief`: per step only what changes and the claims not PASS."""
+    """The walk as text; `brief`: per step only what changes and the claims not PASS (a
+    verdict on the same evidence as at an earlier step is not repeated)."""
     if brief:
         return brief_text(report)
     out = [*_wrap(title(report), "", "  "), "", *textwrap.wrap(
@@ -77,6 +78,7 @@ def text(report: InductionReport, *, brief: bool = False) -> str:
 def brief_text(report: InductionReport) -> str:
     width = max(len(c) for c in CLAIMS)
     out = [*_wrap(title(report), "", "  "), ""]
+    first: dict[tuple[str, str, str], int] = {}      # (claim, verdict, evidence) -> step
     for s in report.steps:
         v = s.vehicle
         out += _wrap(f"step {s.index}: {s.label} (n = {v.n}, p = {v.p}, m = {v.m})"
@@ -96,6 +98,11 @@ def brief_text(report: InductionReport) -> str:
                                             STATUSES if k in counts))
         for c in s.claims:
             if c.status in ("FAIL", "COND"):
+                said = first.get((c.id, c.status, c.evidence))
+                if said is not None:       # the same verdict on the same evidence: once
+                    out.append(f"    {c.status:<4}  {c.id:<{width}}  as at step {said}")
+                    continue
+                first[c.id, c.status, c.evidence] = s.index
                 cond = f"; holds only {c.condition}" if c.status == "COND" else ""
                 out += _wrap(f"{c.status:<4}  {c.id:<{width}}  {c.evidence}{cond}", "    ",
                              " " * (width + 12))
