@@ -10,6 +10,8 @@ COND into a FAIL and break the induction step.
 
 from __future__ import annotations
 
+import functools
+
 import pytest
 import sympy as sp
 from test_induction import _planted, _symmetric, claim, statuses
@@ -29,11 +31,27 @@ from ridecomfort.teaching.induction import (
 S = sp.Symbol
 
 
+#: A cab on four mounts, axle 2 made solid, bars on both axles, a seat on the cab (the walk of
+#: docs/induction-beyond.html: ``ridecomfort induction --kind multi_point --axles 2 --added
+#: 0..1 --unsprung yes --solid 2 --bars 1,2 --carried 1``).
+BEYOND = {"kind": "multi_point", "axles": (2, 2), "added": (0, 1), "unsprung": "yes",
+          "solid": (2,), "bars": (1, 2), "carried": (1,)}
+
+
+@functools.cache
+def beyond_walk():
+    """The walk of :data:`BEYOND`, made once per test run (the HTML tests show it too)."""
+    return walk(**BEYOND)
+
+
+@functools.cache
+def example_claims(name: str) -> tuple:
+    return check_vehicle(load_example(name))
+
+
 @pytest.fixture(scope="module")
 def beyond():
-    """A cab on four mounts, axle 2 made solid, bars on both axles, a seat on the cab."""
-    return walk(axles=(2, 2), added=(0, 1), kind="multi_point", unsprung="yes", solid=(2,),
-                bars=(1, 2), carried=(1,))
+    return beyond_walk()
 
 
 def test_each_element_is_a_step_of_its_own(beyond):
@@ -162,7 +180,7 @@ def test_closed_forms_of_the_new_elements():
 ])
 def test_every_claim_on_the_new_examples(name, cond):
     """Each claim checked on the examples: none fails, and these (and no others) are COND."""
-    results = check_vehicle(load_example(name))
+    results = example_claims(name)
     assert [c.id for c in results] == list(CLAIMS)
     assert not [c for c in results if c.status == "FAIL"]
     assert {c.id for c in results if c.status == "COND"} == cond
@@ -265,6 +283,29 @@ def test_the_readme_table_of_conditional_claims():
         cells = row.strip("|").split("|")
         cid = re.findall(r"`([^`]*)`", cells[0])[0].rstrip(":")
         example, counter = re.findall(r"`([^`]*)`", cells[2])[:2]
-        [result] = [c for c in check_vehicle(load_example(example)) if c.id == cid]
+        [result] = [c for c in example_claims(example) if c.id == cid]
         assert result.status == "COND" and counter in result.evidence, (row, result)
         assert cells[1].strip().split(" (")[0] in result.condition, (row, result.condition)
+
+
+def test_the_forms_show_the_removed_members(beyond):
+    import json
+
+    data = json.loads(beyond.to_json())
+    step = data["steps"][2]
+    assert step["removed_dof"] == ["w2L.z", "w2R.z"] and step["new_dof"] == ["axle2.z",
+                                                                             "axle2.roll"]
+    assert {"matrix": "C", "block": "c33", "row": "w2L.z", "col": "w2L.z", "kind": "removed",
+            "delta": "-c2 - cg2", "old": "c2 + cg2"} in step["changes"]
+    assert data["settings"]["solid"] == [2] and data["settings"]["carried"] == [1]
+    md = beyond.to_markdown()
+    assert "removed coordinates `w2L.z`, `w2R.z`" in md
+    assert "removed with its coordinate (was $c_{1}" not in md        # axle 2's, not axle 1's
+    assert "removed with its coordinate (was $c_{2} + c_{g2}$)" in md
+    assert "k_{s1}" in md and "m_{b2}" in md and "I_{b2}" in md and "s_{2}" in md
+    tex = beyond.to_latex()
+    assert "M_{\\texttt{w2L.z},\\texttt{w2L.z}} &\\mathrel{-}= m_{u2}" in tex
+    text = beyond.to_text()
+    assert "removed coordinates: w2L.z, w2R.z" in text
+    assert "C[w2L.z, w2L.z] removed (was c2 + cg2)" in text
+    assert max(len(line) for line in text.splitlines()) <= 100

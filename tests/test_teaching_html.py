@@ -45,6 +45,8 @@ from pathlib import Path
 
 import pytest
 import sympy
+from test_induction_elements import BEYOND
+from test_induction_elements import beyond_walk as walk_beyond
 
 from ridecomfort.derive.crosscheck import compare
 from ridecomfort.examples import example_names, load_example
@@ -56,11 +58,7 @@ ROOT = Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
 SCREENSHOT = DOCS / "teaching-induction.png"
 EXPLAINED = ("paper-4-wheel", "truck-cab")      # the examples whose explain pages docs/ keeps
-#: The walk of docs/induction-beyond.html: a cab, then beyond the paper a solid axle, two
-#: anti-roll bars and a seat on the cab, one step each (``ridecomfort induction --kind
-#: multi_point --axles 2 --added 0..1 --unsprung yes --solid 2 --bars 1,2 --carried 1``).
-BEYOND = {"kind": "multi_point", "axles": (2, 2), "added": (0, 1), "unsprung": "yes",
-          "solid": (2,), "bars": (1, 2), "carried": (1,)}
+
 UPDATE = "docs/ is stale: run 'python tests/test_teaching_html.py --update'"
 SCREENSHOT_KEY = "ridecomfort-page-sha256"
 CHROMIUM = shutil.which("chromium")
@@ -422,7 +420,8 @@ def test_induction_page_default_walk(default_walk, default_page):
 
 @pytest.fixture(scope="module")
 def beyond_walk():
-    return walk(**BEYOND)
+    """The walk of docs/induction-beyond.html, made once (tests/test_induction_elements.py)."""
+    return walk_beyond()
 
 
 @pytest.fixture(scope="module")

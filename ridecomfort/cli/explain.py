@@ -12,6 +12,8 @@ examples:
   ridecomfort explain                                # the built-in 8-wheel truck
   ridecomfort explain --example paper-4-wheel        # the paper's eqs. (5)-(6) case
   ridecomfort explain --block c22 --block c32        # only these submatrices
+  ridecomfort explain --example car-anti-roll --block c33   # the bars join their wheels
+  ridecomfort explain --example truck-cab --block c11       # the seat on the cab
   ridecomfort explain car.toml --format markdown > car.md
   ridecomfort explain --example half-car --format latex
   ridecomfort explain car.toml --format html -o car.html
