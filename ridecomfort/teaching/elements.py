@@ -7,11 +7,17 @@ module reads that table by its *structure* and never by the symbols' names:
 the table is a body record, one record per axle, one per added mass and one
 per mount, and a symbol's element and quantity are the record and the field
 it stands in.  What the teaching output says about each quantity (its role,
-whether it is a rate that names an element, how the paper writes it, which
-damper acts beside a spring) is data, :data:`QUANTITIES`: a quantity the
-formal side gains (issue 14: an anti-roll bar's rate on an axle, a solid
-axle's mass) is one more row there, and every output (explain, induction,
-the HTML pages) traces its members.
+whether it is a rate that names an element, which damper acts beside a
+spring, where it acts) is data, :data:`QUANTITIES`, by kind of record.  The
+elements beyond the paper (issue 14) are rows there too: an axle record is
+read as an ``"axle"`` (independent wheels) or a ``"solid"`` axle (its springs
+body to beam at ±s, its tires beam to road at ±b, its beam's mass and
+inertia), and an axle with an anti-roll bar yields a ``"bar"`` record, an
+element of its own (owner ``("bar", j)``); a carried mass is named with its
+carrier.  How the paper writes each symbol is the one table of names of the
+lowest layer, :data:`ridecomfort.io.formats.NOTATION` (:meth:`SymbolName.of`).
+An element's own symbols (:func:`own_symbols`) are its records' and the
+geometry it attaches to where it has none of its own (:data:`ATTACHED`).
 
 Provenance.  Each energy term of CONTRACT.md section 5 belongs to one element
 (a suspension spring, a tire, a seat spring, a mount, a mass), so every term
