@@ -280,8 +280,8 @@ def _docstring_shown(app, what, name, obj, options, lines) -> None:
 #: The public modules: their ``__all__`` is the public API (README, "What is public").  A
 #: name in two of them is documented under the first (``ridecomfort.road.Road``, also
 #: ``ridecomfort.Road``).
-PUBLIC = ("ridecomfort.comfort", "ridecomfort.road", "ridecomfort.testing", "ridecomfort",
-          "lagrange")
+PUBLIC = ("ridecomfort.comfort", "ridecomfort.road", "ridecomfort.design", "ridecomfort.testing",
+          "ridecomfort", "lagrange")
 
 _logger = logging.getLogger(__name__)
 

@@ -6,17 +6,21 @@ by the paper's block pattern (:func:`assemble`) and from the energies with
 Lagrange's equation (:func:`derive_system`, built on :mod:`lagrange`), and
 compared entry by entry (:func:`crosscheck`).  On top: natural frequencies
 (:func:`modes`), the paper's state form, frequency responses, time responses
-and ISO 2631-1 comfort figures (:mod:`ridecomfort.comfort`).
+and ISO 2631-1 comfort figures (:mod:`ridecomfort.comfort`); campaigns of
+random vehicles (:func:`check_family`) and design sweeps by the file's own
+keys (:func:`sweep`, :mod:`ridecomfort.design`).
 """
 
-from . import comfort
+from . import comfort, design
 from ._version import __version__
 from .derive.assembly import assemble
-from .derive.batch import Topology, batch_assemble, batch_frequencies, topology
+from .derive.batch import BatchSystem, Topology, batch_assemble, batch_frequencies, topology
+from .derive.campaign import CampaignResult, check_family
 from .derive.crosscheck import CrosscheckReport, Mismatch, check_against, compare, crosscheck
 from .derive.energy import derive_system, energies, equations
 from .derive.parameters import parameters
-from .dynamics.channels import channel_matrices
+from .design import SweepResult, sweep
+from .dynamics.channels import BodyPoint, Channel, ChannelMatrices, channel_matrices
 from .dynamics.frequency import (
     FrequencyResponse,
     ResponsePSD,
@@ -44,7 +48,7 @@ from .model.vehicle import AddedMass, Axle, Body, Mount, Vehicle, load, loads
 from .road import Road, iso8608, wheel_inputs
 from .teaching.explain import explain
 from .teaching.induction import walk
-from .teaching.paper import check_paper
+from .teaching.paper import PaperReport, check_paper
 
 
 def __getattr__(name: str):
@@ -63,7 +67,12 @@ def __getattr__(name: str):
 __all__ = [
     "AddedMass",
     "Axle",
+    "BatchSystem",
     "Body",
+    "BodyPoint",
+    "CampaignResult",
+    "Channel",
+    "ChannelMatrices",
     "ComputationError",
     "CrosscheckReport",
     "FormulaError",
@@ -75,11 +84,13 @@ __all__ = [
     "Mismatch",
     "ModalResult",
     "Mount",
+    "PaperReport",
     "Response",
     "ResponsePSD",
-    "Road",
     "RideComfortError",
+    "Road",
     "StateForm",
+    "SweepResult",
     "Topology",
     "Vehicle",
     "VehicleSpecError",
@@ -89,11 +100,13 @@ __all__ = [
     "batch_frequencies",
     "channel_matrices",
     "check_against",
+    "check_family",
     "check_paper",
     "comfort",
     "compare",
     "crosscheck",
     "derive_system",
+    "design",
     "energies",
     "equations",
     "example_names",
@@ -108,10 +121,11 @@ __all__ = [
     "parameters",
     "parse_formula",
     "read_matrices",
-    "simulate",
     "road_frequency_response",
     "road_psd_response",
+    "simulate",
     "state_form",
+    "sweep",
     "to_control",
     "to_statespace",
     "topology",

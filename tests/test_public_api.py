@@ -6,8 +6,8 @@ import inspect
 
 import pytest
 
-PUBLIC = ("ridecomfort", "ridecomfort.comfort", "ridecomfort.road", "ridecomfort.testing",
-          "lagrange")
+PUBLIC = ("ridecomfort", "ridecomfort.comfort", "ridecomfort.road", "ridecomfort.design",
+          "ridecomfort.testing", "lagrange")
 
 
 def _callables():

@@ -1,4 +1,4 @@
-"""The ``--set`` mini-language of ``ridecomfort sweep``: ``KEY=VALUES`` into a design.
+"""The mini-languages of ``ridecomfort sweep``: ``--set KEY=VALUES`` into a design, ``--metric``.
 
 ==============================  ===================================================
 ``axle[1].damper=2600``         one value (the key held there)
@@ -12,6 +12,8 @@
 ==============================  ===================================================
 
 Numbers are read by :func:`float` and must be finite; nothing is evaluated.
+``--metric`` names a metric of :mod:`ridecomfort.design.metrics`
+(:func:`parse_metric`).
 """
 
 from __future__ import annotations
@@ -22,11 +24,12 @@ from typing import Any
 import numpy as np
 
 from ..design.keys import KeyPath
+from ..design.metrics import Comfort, Damping, Metric, Modes, Peak, Static
 from ..design.space import Distribution, LogUniform, Normal, Uniform, grid, random_design
 from ..exceptions import InputError
 from ..model.validate import finite
 
-__all__ = ["SET_HELP", "parse_set", "parse_design", "MAX_VALUES"]
+__all__ = ["SET_HELP", "parse_set", "parse_design", "parse_metric", "METRICS", "MAX_VALUES"]
 
 #: Most values of one grid axis.
 MAX_VALUES = 100_000
@@ -134,3 +137,44 @@ def parse_design(sets: list[str], *, samples: int | None = None, seed: int = 0,
                              "distribution such as normal(MU,SIGMA))")
         return random_design(spec, samples=samples, seed=seed, nominal=nom)
     return grid(spec, nominal=nom)
+
+
+#: ``--metric`` names.
+METRICS = {"modes": Modes, "damping": Damping, "a_w": Comfort, "static": Static,
+           "peak": Peak}
+
+
+def parse_metric(text: str, *, road=None, speed: float | None = None,
+                     duration: float | None = None, dt: float = 1e-3,
+                     points: tuple | None = None) -> Metric:
+    """The metric of ``--metric``: ``modes``, ``damping``, ``a_w``, ``static``, ``peak:CHANNEL``.
+
+    `road`, `speed` (m/s), `duration` (s), `dt` (s) and `points` come from the
+    other options (``--road``, ``--speed``, ``--duration``, ``--dt``, ``--at``).
+
+    Raises
+    ------
+    InputError
+        An unknown metric; a road or speed missing for ``a_w`` and ``peak``, a
+        duration missing for ``peak``.
+    """
+    head, _, rest = str(text).strip().partition(":")
+    if head not in METRICS:
+        raise InputError(f"--metric: expected one of modes, damping, a_w, static, "
+                         f"peak:CHANNEL, got {text!r}")
+    if head in ("modes", "damping", "static"):
+        if rest:
+            raise InputError(f"--metric {head}: takes no ':...', got {text!r}")
+        return METRICS[head]()
+    if road is None or speed is None:
+        raise InputError(f"--metric {head}: needs --road and --speed")
+    if head == "a_w":
+        if rest:
+            raise InputError(f"--metric a_w: takes no ':...' (points: --at), got {text!r}")
+        return Comfort(road, float(speed), points)
+    if not rest:
+        raise InputError("--metric peak: name the channel, e.g. peak:body.z:acc or "
+                         "peak:w1L:travel")
+    if duration is None:
+        raise InputError("--metric peak: needs --duration")
+    return Peak(rest, road, float(speed), float(duration), float(dt))

@@ -120,10 +120,10 @@ def _source(args: argparse.Namespace):
 
 def run(args: argparse.Namespace) -> int:
     from ..derive.family import check_seed
-    from ..design import KeyPath, description, metric_from_name, sweep
+    from ..design import KeyPath, description, sweep
     from ..exceptions import InputError
     from ..model.vehicle import Vehicle
-    from .designspec import parse_design
+    from .designspec import parse_design, parse_metric
 
     fmt = _format(args)
     if args.plot:
@@ -157,8 +157,8 @@ def run(args: argparse.Namespace) -> int:
         varied = sum(len(set(design.points[:, j])) > 1 for j in range(len(design.keys)))
         if varied not in (1, 2):
             raise InputError(f"--plot: draws one or two varied keys, got {varied}")
-    metric = metric_from_name(args.metric, road=road, speed=args.speed,
-                              duration=args.duration, dt=args.dt, points=points)
+    metric = parse_metric(args.metric, road=road, speed=args.speed,
+                          duration=args.duration, dt=args.dt, points=points)
     t0 = time.perf_counter()
     with client_for(args) as client:
         result = sweep(data, design, metric, client=client, progress=progress_bar("points"))

@@ -9,10 +9,10 @@
 """
 
 from .keys import KeyPath, description
-from .metrics import METRICS, Comfort, Damping, Metric, Modes, Peak, Static, metric_from_name
+from .metrics import Comfort, Damping, Metric, Modes, Peak, Static
 from .space import Design, LogUniform, Normal, Uniform, grid, random_design
 from .sweep import SweepResult, sweep
 
-__all__ = ["Comfort", "Damping", "Design", "KeyPath", "LogUniform", "METRICS", "Metric",
-           "Modes", "Normal", "Peak", "Static", "SweepResult", "Uniform", "description",
-           "grid", "metric_from_name", "random_design", "sweep"]
+__all__ = ["Comfort", "Damping", "Design", "KeyPath", "LogUniform", "Metric", "Modes",
+           "Normal", "Peak", "Static", "SweepResult", "Uniform", "description", "grid",
+           "random_design", "sweep"]

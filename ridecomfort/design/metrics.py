@@ -30,14 +30,15 @@ shapes, and :mod:`ridecomfort.design.sweep` gives each mode its name.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..exceptions import InputError
+if TYPE_CHECKING:
+    from ..model.system import LinearSystem
+    from ..model.vehicle import Vehicle
 
-__all__ = ["Metric", "Modes", "Damping", "Comfort", "Static", "Peak", "METRICS",
-           "metric_from_name"]
+__all__ = ["Metric", "Modes", "Damping", "Comfort", "Static", "Peak"]
 
 
 class Metric:
@@ -62,10 +63,12 @@ class Metric:
     #: The quantity whose equal values make modes a degenerate group (tracked).
     frequency = 0
 
-    def columns(self, vehicle, system) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    def columns(self, vehicle: Vehicle,
+                system: LinearSystem) -> tuple[tuple[str, ...], tuple[str, ...]]:
         raise NotImplementedError  # pragma: no cover
 
-    def evaluate(self, vehicles: list, systems: list) -> tuple[np.ndarray, np.ndarray | None]:
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         raise NotImplementedError  # pragma: no cover
 
     def __str__(self) -> str:
@@ -84,7 +87,8 @@ class Modes(Metric):
     tracked = True
     quantities = (("f", "Hz"),)
 
-    def evaluate(self, vehicles, systems):
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         from ..derive.batch import batch_modes
 
         M, C = _stack(systems, ("M", "C"))
@@ -101,11 +105,14 @@ class Damping(Metric):
     quantities = (("fd", "Hz"), ("fn", "Hz"), ("zeta", ""))
     frequency = 1
 
-    def evaluate(self, vehicles, systems):
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         from ..derive.batch import batch_modes
 
         M, B, C = _stack(systems, ("M", "B", "C"))
         bm = batch_modes(M, B, C)
+        assert bm.damped_hz is not None and bm.natural_hz is not None \
+            and bm.damping_ratio is not None          # given B, batch_modes fills them
         return np.stack([bm.damped_hz, bm.natural_hz, bm.damping_ratio], axis=2), \
             bm.damped_shapes
 
@@ -139,12 +146,14 @@ class Comfort(Metric):
                               method=self.method,
                               points=list(self.points) if self.points else None)
 
-    def columns(self, vehicle, system):
+    def columns(self, vehicle: Vehicle,
+                system: LinearSystem) -> tuple[tuple[str, ...], tuple[str, ...]]:
         r = self._report(vehicle, system)
         return (tuple(f"a_w:{p.point.name}" for p in r.points),
                 tuple(p.axis("z").unit for p in r.points))
 
-    def evaluate(self, vehicles, systems):
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         return np.array([[p.axis("z").a_w for p in self._report(v, s).points]
                          for v, s in zip(vehicles, systems, strict=True)]), None
 
@@ -158,12 +167,14 @@ class Static(Metric):
 
     name = "static"
 
-    def columns(self, vehicle, system):
+    def columns(self, vehicle: Vehicle,
+                system: LinearSystem) -> tuple[tuple[str, ...], tuple[str, ...]]:
         loads = tuple(f"load:w{h[1:]}" for h in vehicle.inputs)
         att = [(f"static:{d}", u) for d, u in _ATTITUDE if d in vehicle.dof]
         return loads + tuple(a for a, _ in att), ("N",) * len(loads) + tuple(u for _, u in att)
 
-    def evaluate(self, vehicles, systems):
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         from ..dynamics.static import static_state
 
         rows = []
@@ -215,11 +226,13 @@ class Peak(Metric):
                 warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
         return resp, any(issubclass(w.category, LiftOffWarning) for w in caught)
 
-    def columns(self, vehicle, system):
+    def columns(self, vehicle: Vehicle,
+                system: LinearSystem) -> tuple[tuple[str, ...], tuple[str, ...]]:
         unit = self._response(vehicle, system)[0].units[0]
         return (f"peak:{self.channel}", f"rms:{self.channel}", "lift_off"), (unit, unit, "")
 
-    def evaluate(self, vehicles, systems):
+    def evaluate(self, vehicles: list[Vehicle],
+                 systems: list[LinearSystem]) -> tuple[np.ndarray, np.ndarray | None]:
         rows = []
         for v, s in zip(vehicles, systems, strict=True):
             resp, lifted = self._response(v, s)
@@ -227,42 +240,3 @@ class Peak(Metric):
             rows.append((float(np.max(np.abs(y))), float(np.sqrt(np.mean(y**2))),
                          float(lifted)))
         return np.array(rows, dtype=float), None
-
-
-#: ``--metric`` names.
-METRICS = {"modes": Modes, "damping": Damping, "a_w": Comfort, "static": Static,
-           "peak": Peak}
-
-
-def metric_from_name(text: str, *, road=None, speed: float | None = None,
-                     duration: float | None = None, dt: float = 1e-3,
-                     points: tuple | None = None) -> Metric:
-    """A metric from its ``--metric`` form: ``modes``, ``damping``, ``a_w``, ``static``,
-    ``peak:CHANNEL``.
-
-    Raises
-    ------
-    InputError
-        An unknown metric; a road or speed missing for ``a_w`` and ``peak``, a
-        duration missing for ``peak``.
-    """
-    head, _, rest = str(text).strip().partition(":")
-    if head not in METRICS:
-        raise InputError(f"--metric: expected one of modes, damping, a_w, static, "
-                         f"peak:CHANNEL, got {text!r}")
-    if head in ("modes", "damping", "static"):
-        if rest:
-            raise InputError(f"--metric {head}: takes no ':...', got {text!r}")
-        return METRICS[head]()
-    if road is None or speed is None:
-        raise InputError(f"--metric {head}: needs --road and --speed")
-    if head == "a_w":
-        if rest:
-            raise InputError(f"--metric a_w: takes no ':...' (points: --at), got {text!r}")
-        return Comfort(road, float(speed), points)
-    if not rest:
-        raise InputError("--metric peak: name the channel, e.g. peak:body.z:acc or "
-                         "peak:w1L:travel")
-    if duration is None:
-        raise InputError("--metric peak: needs --duration")
-    return Peak(rest, road, float(speed), float(duration), float(dt))

@@ -61,7 +61,7 @@ class Uniform(Distribution):
         if not hi > lo:
             raise InputError(f"uniform({lo:g}, {hi:g}): needs high > low")
 
-    def sample(self, rng, size):
+    def sample(self, rng: np.random.Generator, size: int) -> np.ndarray:
         return rng.uniform(self.low, self.high, size)
 
     def __str__(self) -> str:
@@ -81,7 +81,7 @@ class LogUniform(Distribution):
         if not 0 < lo < hi:
             raise InputError(f"loguniform({lo:g}, {hi:g}): needs 0 < low < high")
 
-    def sample(self, rng, size):
+    def sample(self, rng: np.random.Generator, size: int) -> np.ndarray:
         return np.exp(rng.uniform(math.log(self.low), math.log(self.high), size))
 
     def __str__(self) -> str:
@@ -100,7 +100,7 @@ class Normal(Distribution):
         if not _finite("normal: sigma", self.std) > 0:
             raise InputError(f"normal({self.mean:g}, {self.std:g}): needs sigma > 0")
 
-    def sample(self, rng, size):
+    def sample(self, rng: np.random.Generator, size: int) -> np.ndarray:
         return rng.normal(self.mean, self.std, size)
 
     def __str__(self) -> str:

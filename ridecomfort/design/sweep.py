@@ -270,7 +270,7 @@ def sweep(vehicle: Any, design: Design, metric: Metric, *, client: Any = None,
         :func:`~ridecomfort.design.space.random_design`, by key paths.
     metric : Metric
         :class:`~ridecomfort.design.metrics.Modes`, ``Damping``, ``Comfort``,
-        ``Static``, ``Peak`` (or :func:`~ridecomfort.design.metrics.metric_from_name`).
+        ``Static``, ``Peak``.
     client : distributed.Client, optional
         Run the chunks on this Dask cluster.
     chunk_size : int, optional

@@ -98,8 +98,8 @@ class BodyPoint:
     Attributes
     ----------
     x, y : float, m
-        Within :data:`~ridecomfort.dynamics.limits.BODY_COORDINATE` (|x|, |y|
-        <= 100 m, the vehicle file's range of positions).
+        Within :data:`~ridecomfort.dynamics.limits.BODY_COORDINATE` (``|x|``,
+        ``|y|`` <= 100 m, the vehicle file's range of positions).
     """
 
     x: float
@@ -270,7 +270,8 @@ class ChannelMatrices:
     Dh: np.ndarray
     Dhd: np.ndarray
 
-    def evaluate(self, q, qd, qdd, h, hd) -> np.ndarray:
+    def evaluate(self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, h: np.ndarray,
+                 hd: np.ndarray) -> np.ndarray:
         """The channels for motions and inputs shaped (n_dof, n_t) and (n_inputs, n_t).
 
         Returns
