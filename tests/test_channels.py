@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
+from ridecomfort.derive.assembly import assemble
 from ridecomfort.dynamics.channels import (
     BodyPoint,
     Channel,
@@ -255,3 +256,70 @@ def _series(a) -> float:
     """Paper eq. (1) by hand: the wheel rate in series with the tire (rigid: the wheel rate)."""
     cw = a.spring * a.lever_ratio**2
     return cw if math.isinf(a.tire) else cw * a.tire / (cw + a.tire)
+
+
+def test_solid_axle_wheel_channels_by_hand():
+    """A beam axle: travel at the spring (y = ±s), tire force at the tire (y = ±b).
+
+    From CONTRACT.md section 5: a beam point at y rises by z_a - y phi_a; the
+    springs sit at ±s, the tires at ±b; Pi = 1/2 c_g (h - (z_a ∓ b phi_a))².
+    """
+    v = load_example("bus-solid-axle")
+    s = assemble(v)
+    j = next(k for k, a in enumerate(v.axles) if a.kind == "solid")
+    a = v.axles[j]
+    idx = {d: i for i, d in enumerate(s.dof)}
+    za, ra = idx[f"axle{j + 1}.z"], idx[f"axle{j + 1}.roll"]
+    rng = np.random.default_rng(4)
+    q, qd, qdd, h, hd = _random_motion(s, rng)
+    names = [f"w{j + 1}{side}:{what}" for side in "LR" for what in ("travel", "tire_force")]
+    y = channel_matrices(s, v, names).evaluate(q, qd, qdd, h, hd)
+    for n, (side, sign) in enumerate((("L", 1.0), ("R", -1.0))):
+        k = s.inputs.index(f"h{j + 1}{side}")
+        ys, yb = sign * a.spring_half_track, sign * a.half_track
+        body = q[idx["body.z"]] - ys * q[idx["body.roll"]] + a.x * q[idx["body.pitch"]]
+        assert_allclose(y[2 * n], (q[za] - ys * q[ra]) - body, rtol=1e-13)
+        force = a.tire * (h[k] - (q[za] - yb * q[ra])) \
+            + a.tire_damping * (hd[k] - (qd[za] - yb * qd[ra]))
+        assert_allclose(y[2 * n + 1], force, rtol=1e-12)
+    # the same tire forces from the matrices alone (positions read from Kh and C)
+    bare = channel_matrices(s, None, [names[1], names[3]]).evaluate(q, qd, qdd, h, hd)
+    assert_allclose(bare, y[[1, 3]], rtol=1e-12)
+    with pytest.raises(InputError, match="spring_half_track"):
+        channel_matrices(s, None, [names[0]])
+
+
+def test_reduced_model_tire_force_carries_the_bar():
+    """Massless wheels pass the bar's force to the road: Pi_bar = 1/2 k_a (r_a (u_L - u_R)/(2b))²
+    with u = h - w (CONTRACT.md section 5), so the reaction at the left wheel gains
+    k_a r_a² (u_L - u_R) / (4 b²)."""
+    d = {**REDUCED_CAR, "axle": [{**REDUCED_CAR["axle"][0], "anti_roll": 9000.0,
+                                  "anti_roll_lever_ratio": 0.8}, REDUCED_CAR["axle"][1]]}
+    v = Vehicle.from_dict(d)
+    s = assemble(v)
+    rng = np.random.default_rng(5)
+    q, qd, qdd, h, hd = _random_motion(s, rng)
+    y = channel_matrices(s, v, ["w1L:tire_force", "w1R:tire_force", "w2L:tire_force"]
+                         ).evaluate(q, qd, qdd, h, hd)
+    u, ud = [], []
+    for k, w in enumerate(v.wheels):
+        g = np.array([1.0, -w.y, w.x])
+        u.append(h[k] - g @ q)
+        ud.append(hd[k] - g @ qd)
+    a1, a2 = v.axles
+    kw1 = a1.damper * a1.damper_lever_ratio**2
+    bar = a1.anti_roll * a1.anti_roll_lever_ratio**2 / (4 * a1.half_track**2)
+    assert_allclose(y[0], _series(a1) * u[0] + kw1 * ud[0] + bar * (u[0] - u[1]), rtol=1e-12)
+    assert_allclose(y[1], _series(a1) * u[1] + kw1 * ud[1] + bar * (u[1] - u[0]), rtol=1e-12)
+    kw2 = a2.damper * a2.damper_lever_ratio**2
+    assert_allclose(y[2], _series(a2) * u[2] + kw2 * ud[2], rtol=1e-12)
+
+
+def test_a_column_no_wheel_gives_is_refused():
+    sys_, v = reduced_car_system()
+    Kh = np.array(sys_.Kh, dtype=float)
+    Kh[2, 0] *= 1.5                         # the pitch member of a different lever arm
+    bad = LinearSystem(sys_.M, sys_.B, sys_.C, Kh, sys_.Bh, sys_.dof, sys_.inputs, n=0, p=3,
+                       m=0)
+    with pytest.raises(InputError, match="not that of a wheel"):
+        channel_matrices(bad, v, ["w1L:tire_force"])

@@ -19,6 +19,10 @@ from ridecomfort.road import Bump, Flat, Ramp, Road, Sine, wheel_offsets
 
 BUMP_LEFT = parse_road("bump:height=0.05,length=0.5,start=0.5,track=left")
 
+#: The numerics are tested on bumps that throw wheels off the road on purpose; the lift-off
+#: tests below catch their LiftOffWarning with pytest.warns, the others need not see it.
+pytestmark = pytest.mark.filterwarnings("ignore::ridecomfort.exceptions.LiftOffWarning")
+
 
 def test_time_grid():
     assert_allclose(time_grid(0.3, 0.1), [0, 0.1, 0.2, 0.3], rtol=1e-15)
@@ -401,6 +405,24 @@ def test_lift_off_is_reported_at_the_first_sample_below_zero_total_force():
         k = int(np.flatnonzero(total < 0)[0])
         assert t == r.t[k] and total[k - 1] >= 0
     assert "lift-off at w1L, w1R, w2L, w2R" in repr(r)
+
+
+def test_a_solid_axle_lifts_off_too():
+    """The beam's wheels: their tire forces come from the beam's motion (not 0), so a bump
+    that throws the beam up is reported at its wheels, from the tire's own law."""
+    from ridecomfort.exceptions import LiftOffWarning
+
+    v = load_example("bus-solid-axle")
+    j = next(k for k, a in enumerate(v.axles) if a.kind == "solid") + 1
+    with pytest.warns(LiftOffWarning):
+        r = simulate(assemble(v), parse_road("bump:height=0.15,length=0.3,start=1"), vehicle=v,
+                     speed=15.0, duration=1.6)
+    assert {f"w{j}L", f"w{j}R"} <= set(r.lift_off)
+    a = v.axles[j - 1]
+    za, ra = r.dof.index(f"axle{j}.z"), r.dof.index(f"axle{j}.roll")
+    force = a.tire * (r.h[2 * (j - 1)] - (r.q[za] - a.half_track * r.q[ra]))
+    force = force + a.tire_damping * (r.hd[2 * (j - 1)] - (r.qd[za] - a.half_track * r.qd[ra]))
+    assert r.channel(f"w{j}L:tire_force") == pytest.approx(force, rel=1e-9, abs=1e-6)
 
 
 def test_no_lift_off_on_a_small_bump():

@@ -34,19 +34,33 @@ input h:
 
 - with unsprung masses (wheel coordinate z_w): travel ``z_w - w(x_j, y_j)``,
   tire force ``c_g (h - z_w) + k_g (h' - z_w')``;
+- a solid axle j (beam bounce z_a, roll φ_a; a beam point at y rises by
+  ``z_a - y φ_a``, CONTRACT.md section 5): travel at the spring of that
+  side, ``(z_a ∓ s φ_a) - w(x_j, ±s)``, and tire force
+  ``c_g (h - (z_a ∓ b φ_a)) + k_g (h' - (z_a' ∓ b φ_a'))``;
 - reduced model (massless wheel, spring c_S of paper eq. 1 in series with
   the tire): travel ``h - w(x_j, y_j)``, the deflection of that series
   spring (suspension and tire together), and tire force
-  ``c_S (h - w) + k_w (h' - w')``, the force the series element carries.
+  ``c_S (h - w) + k_w (h' - w')``, the force the series element carries,
+  plus, with an anti-roll bar on the axle, the bar's force at that wheel
+  (the massless wheel passes all of it to the road).
+
+Every tire force is the road's reaction at the wheel, ``S_k h + D_k h' -
+Kh[:, k] q - Bh[:, k] q'``: its motion part is the wheel's column of Kh and
+Bh (the energies are symmetric), and S, D, the road-to-road rates, are the
+tire's rate alone (each tire acts on one wheel or beam) except in the reduced
+model with a bar, where the bar couples the axle's two road inputs; S is read
+from the same column (its body.z member is c_S, the rest is the bar's rate
+times the difference of the two wheels' body rows).
 
 The static load is not included: all channels are motions and forces about
-static equilibrium.  c_g, k_g (c_S, k_w) are read from the system itself,
-the wheel's column of Kh and Bh (its wheel row, reduced model its
-``body.z`` row), so the channels follow whatever matrices are simulated.
+static equilibrium.  The rates are read from the system itself, the wheel's
+column of Kh and Bh, so the channels follow whatever matrices are simulated.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -287,7 +301,10 @@ class _Wheel:
     input: int  # column of Kh, Bh
     x: float
     y: float
-    dof: int | None  # its z coordinate (None in the reduced model)
+    dof: int | None  # its z coordinate, or its solid axle's beam z (None in the reduced model)
+    roll: int | None = None  # its solid axle's beam roll
+    spring_y: float | None = None  # a solid axle: the lateral position of its side's spring
+    partner: int | None = None  # the input of the other wheel of its axle
 
 
 def _index(system) -> dict[str, int]:
@@ -323,25 +340,75 @@ def _wheels(system, vehicle) -> list[_Wheel]:
             raise InputError(f"channels: the vehicle has {len(vehicle.wheels)} wheels but the "
                              f"system {len(system.inputs)} road inputs")
         for k, w in enumerate(vehicle.wheels):
-            out.append(_Wheel(w.label, k, float(w.x), float(w.y), idx.get(f"{w.label}.z")))
+            axle = vehicle.axles[w.axle]
+            partner = next((j for j, o in enumerate(vehicle.wheels)
+                            if o.axle == w.axle and j != k), None)
+            if axle.kind == "solid":
+                beam = f"axle{w.axle + 1}"
+                out.append(_Wheel(w.label, k, float(w.x), float(w.y), idx[f"{beam}.z"],
+                                  idx[f"{beam}.roll"],
+                                  math.copysign(float(axle.spring_half_track), w.y), partner))
+            else:
+                out.append(_Wheel(w.label, k, float(w.x), float(w.y),
+                                  idx.get(f"{w.label}.z"), partner=partner))
         return out
     # Without the vehicle: labels from the input names, positions from the
     # coupling of each wheel to the body (C row of the wheel, or the Kh column
-    # of the reduced model), which is c (1, -y, x) on (z, roll, pitch).
+    # of the reduced model), which is c (1, -y, x) on (z, roll, pitch); a solid
+    # axle's wheel from its beam's column of Kh, c (1, -y) on (z_a, roll_a).
     Kh = np.asarray(system.Kh, dtype=float)
     C = np.asarray(system.C, dtype=float)
-    for k, name in enumerate(system.inputs):
+    labels = []
+    for name in system.inputs:
         m = _INPUT.match(name)
         if m is None:
             raise InputError(f"channels: cannot tell the wheel of road input {name!r}")
-        label = f"w{m.group(1)}{m.group(2)}"
+        labels.append((m.group(1), m.group(2)))
+    for k, (number, side) in enumerate(labels):
+        label = f"w{number}{side}"
+        partner = next((j for j, o in enumerate(labels) if o[0] == number and j != k), None)
+        beam = f"axle{number}"
+        if f"{beam}.z" in idx:
+            za, ra = idx[f"{beam}.z"], idx[f"{beam}.roll"]
+            c = Kh[za, k]
+            x = C[za, idx["body.pitch"]] / C[za, idx["body.z"]]
+            out.append(_Wheel(label, k, float(x), float(-Kh[ra, k] / c), za, ra, None, partner))
+            continue
         dof = idx.get(f"{label}.z")
         coupling = -C[dof] if dof is not None else Kh[:, k]
         c = coupling[idx["body.z"]]
         x = coupling[idx["body.pitch"]] / c if "body.pitch" in idx else 0.0
         y = -coupling[idx["body.roll"]] / c if "body.roll" in idx else 0.0
-        out.append(_Wheel(label, k, float(x), float(y), dof))
+        out.append(_Wheel(label, k, float(x), float(y), dof, partner=partner))
     return out
+
+
+def _road_rates(column: np.ndarray, w: _Wheel, g: np.ndarray, partner: _Wheel | None,
+                system, what: str) -> tuple[float, float]:
+    """(own, partner's) road-to-road rate of wheel `w` from its column of Kh (or Bh).
+
+    With a wheel or beam coordinate the tire's rate, its member there.  In
+    the reduced model ``column = (c + beta) g_w - beta g_partner`` (series
+    spring c, bar rate beta per wheel): c is the body.z member, beta the
+    rest's projection on ``g_w - g_partner``, which must account for all of
+    it (module docstring).
+    """
+    if w.dof is not None:
+        return float(column[w.dof]), 0.0
+    c = float(column[_index(system)["body.z"]])
+    rest = column - c * g
+    scale = float(np.abs(column).max()) or 1.0
+    if partner is None or not np.any(np.abs(rest) > 1e-12 * scale):
+        beta = 0.0
+    else:
+        d = g - _body_gradient(system, partner.x, partner.y)
+        beta = float(rest @ d / (d @ d))
+        rest = rest - beta * d
+    if np.any(np.abs(rest) > 1e-9 * scale):
+        raise InputError(f"channels: the column {system.inputs[w.input]} of {what} is not "
+                         f"that of a wheel at x={w.x:g}, y={w.y:g} (a series spring, with "
+                         "or without a bar), so its tire force is not defined")
+    return c + beta, -beta
 
 
 def dof_unit(dof: str, quantity: str = "disp") -> str:
@@ -443,39 +510,42 @@ def channel_matrices(system, vehicle=None, channels: Iterable[str] | None = None
                              f"{', '.join(QUANTITIES)}, got {q!r}")
         if ch.kind == "wheel":
             if wheels is None:
-                wheels = {w.label: w for w in _wheels(system, vehicle)}
+                listed = _wheels(system, vehicle)
+                wheels = {w.label: w for w in listed}
+                by_input = {w.input: w for w in listed}
             if head not in wheels:
                 raise InputError(f"channel {name!r}: unknown wheel {head!r}; expected one of "
                                  f"{', '.join(wheels)}")
             w = wheels[head]
-            g = _body_gradient(system, w.x, w.y)
             k = w.input
-            if w.dof is not None:  # unsprung: z_w - w; c_g (h - z_w) + k_g (h' - z_w')
-                e = np.zeros(nd)
-                e[w.dof] = 1.0
-                if q == "travel":
-                    rows["q"][r] = e - g
-                    units.append("m")
-                else:
-                    cg, kg = Kh[w.dof, k], Bh[w.dof, k]
-                    rows["q"][r] = -cg * e
-                    rows["v"][r] = -kg * e
-                    drows["h"][r, k] = cg
-                    drows["hd"][r, k] = kg
-                    units.append("N")
-            else:  # reduced: h - w; c_S (h - w) + k_w (h' - w')
-                if q == "travel":
-                    rows["q"][r] = -g
-                    drows["h"][r, k] = 1.0
-                    units.append("m")
-                else:
-                    zrow = idx["body.z"]
-                    cs, kw = Kh[zrow, k], Bh[zrow, k]
-                    rows["q"][r] = -cs * g
-                    rows["v"][r] = -kw * g
-                    drows["h"][r, k] = cs
-                    drows["hd"][r, k] = kw
-                    units.append("N")
+            if q == "tire_force":         # S h + D h' - Kh[:, k] q - Bh[:, k] q'
+                g = _body_gradient(system, w.x, w.y)
+                partner = None if w.partner is None else by_input[w.partner]
+                rows["q"][r] = -Kh[:, k]
+                rows["v"][r] = -Bh[:, k]
+                for col, slot_h, what in ((Kh[:, k], "h", "Kh"), (Bh[:, k], "hd", "Bh")):
+                    own, other = _road_rates(col, w, g, partner, system, what)
+                    drows[slot_h][r, k] = own
+                    if other:
+                        drows[slot_h][r, w.partner] = other
+                units.append("N")
+            elif w.roll is not None:      # solid axle: (z_a ∓ s φ_a) - w(x, ±s)
+                if w.spring_y is None:
+                    raise InputError(f"channel {name!r}: the travel of a solid axle's wheel "
+                                     "is taken at its spring, whose position needs the "
+                                     "vehicle (spring_half_track)")
+                rows["q"][r] = -_body_gradient(system, w.x, w.spring_y)
+                rows["q"][r, w.dof] += 1.0
+                rows["q"][r, w.roll] -= w.spring_y
+                units.append("m")
+            elif w.dof is not None:       # unsprung: z_w - w
+                rows["q"][r] = -_body_gradient(system, w.x, w.y)
+                rows["q"][r, w.dof] += 1.0
+                units.append("m")
+            else:                         # reduced: h - w
+                rows["q"][r] = -_body_gradient(system, w.x, w.y)
+                drows["h"][r, k] = 1.0
+                units.append("m")
             continue
         raise InputError(f"channel {name!r}: unknown; expected a coordinate "
                          f"({', '.join(system.dof[:3])}, ...) with :disp, :vel or :acc, "
